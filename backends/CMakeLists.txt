@@ -1,0 +1,1 @@
+# backends: the Bézier Guarding pipeline, generic over the backend concept.

@@ -1,0 +1,1 @@
+# cli: the single `bguard` executable.

@@ -1,0 +1,41 @@
+// Exact rational numbers and lossless number (de)serialisation.
+//
+// bguard's data model is exact: every input number is either a JSON number,
+// taken as the exact double it denotes, or a string "p/q" / "p" of decimal
+// integers (an exact rational). Output numbers are written so that reading them
+// back yields the identical value (doubles with round-trip precision, rationals
+// as "p/q" strings).
+#pragma once
+
+#include <gmpxx.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace bguard {
+
+using Rational = mpq_class;
+
+/// Parses "p/q" or "p" (optional sign, decimal digits, q != 0) into a canonical
+/// rational. Returns std::nullopt for anything else (no whitespace, no decimals).
+std::optional<Rational> parse_rational_string(std::string_view text);
+
+/// The exact rational value of a finite double. Precondition: std::isfinite(v).
+Rational rational_from_double(double v);
+
+/// True iff q is exactly representable as a double (then *out receives it).
+bool exact_double(const Rational& q, double* out = nullptr);
+
+/// Shortest decimal text that reads back as exactly v (std::to_chars).
+std::string double_to_string(double v);
+
+/// "p/q" (or "p" for integers), canonical.
+std::string rational_to_string(const Rational& q);
+
+/// Nearest double (rounding toward zero as mpq_get_d does). Lossy: for display
+/// and for floating-point filters only.
+inline double to_double(const Rational& q) { return q.get_d(); }
+inline double to_double(double v) { return v; }
+
+}  // namespace bguard

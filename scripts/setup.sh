@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every dependency bguard needs (Debian packages + PyPI) and builds it.
+# Idempotent: packages already present are not reinstalled; the build is incremental.
+# Usage: scripts/setup.sh [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEB_PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
+  nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev
+  python3 python3-pip
+)
+missing=()
+for p in "${DEB_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "[setup] installing Debian packages: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
+fi
+
+# Python side (reports/): pandas + matplotlib from PyPI.
+if [ -f reports/requirements.txt ]; then
+  if ! python3 -c 'import pandas, matplotlib' 2>/dev/null; then
+    echo "[setup] installing Python packages from reports/requirements.txt"
+    python3 -m pip install -q -r reports/requirements.txt || \
+      python3 -m pip install -q --break-system-packages -r reports/requirements.txt
+  fi
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+
+BUILD_TYPE="${BGUARD_BUILD_TYPE:-Release}"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" >/dev/null
+cmake --build build -j "$(nproc)"
+echo "[setup] built: build/bin/bguard ($BUILD_TYPE)"

@@ -1,0 +1,1 @@
+# verify: the exact mesh certifier (independent of backends/).
