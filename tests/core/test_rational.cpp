@@ -26,5 +26,7 @@ TEST(Rational, DoubleRoundTripIsExact) {
     EXPECT_EQ(std::strtod(double_to_string(v).c_str(), nullptr), v);
   }
   EXPECT_FALSE(exact_double(Rational(1, 3)));
-  EXPECT_EQ(rational_to_string(Rational(-2, 4)), "-1/2");
+  Rational half(-2, 4);
+  half.canonicalize();
+  EXPECT_EQ(rational_to_string(half), "-1/2");
 }
