@@ -24,9 +24,18 @@ if(NOT BGUARD_GIT_COMMIT)
   set(BGUARD_GIT_COMMIT "unknown")
 endif()
 
+# Modules can be switched off so that work on one does not need the others to build.
+option(BGUARD_WITH_BACKENDS "Build the meshing pipeline (backends/)" ON)
+
 add_subdirectory(core)
-add_subdirectory(backends)
-add_subdirectory(verify)
+if(BGUARD_WITH_BACKENDS)
+  add_subdirectory(backends)
+endif()
+foreach(dir verify datasets_gen harness)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 add_subdirectory(cli)
 
 option(BUILD_TESTING "Build the tests" ON)

@@ -1,2 +1,6 @@
 # Tests mirror the source tree: tests/core, tests/backends, tests/verify, ...
-add_subdirectory(core)
+foreach(dir core backends verify datasets_gen harness cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,1 +1,0 @@
-# verify: the exact mesh certifier (independent of backends/).
