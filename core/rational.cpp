@@ -58,3 +58,47 @@ std::string double_to_string(double v) {
 std::string rational_to_string(const Rational& q) { return q.get_str(10); }
 
 }  // namespace bguard
+
+namespace bguard {
+std::optional<Rational> parse_decimal(std::string_view text) {
+  if (auto q = parse_rational_string(text)) return q;
+  std::string_view s = text;
+  bool negative = false;
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
+    negative = s[0] == '-';
+    s.remove_prefix(1);
+  }
+  const auto epos = s.find_first_of("eE");
+  std::string_view mant = s.substr(0, epos);
+  long exp10 = 0;
+  if (epos != std::string_view::npos) {
+    std::string_view e = s.substr(epos + 1);
+    bool eneg = false;
+    if (!e.empty() && (e[0] == '-' || e[0] == '+')) {
+      eneg = e[0] == '-';
+      e.remove_prefix(1);
+    }
+    if (e.empty() || e.size() > 6) return std::nullopt;
+    for (char c : e) {
+      if (c < '0' || c > '9') return std::nullopt;
+      exp10 = exp10 * 10 + (c - '0');
+    }
+    if (eneg) exp10 = -exp10;
+  }
+  const auto dot = mant.find('.');
+  std::string digits(mant.substr(0, dot));
+  if (dot != std::string_view::npos) {
+    const std::string_view frac = mant.substr(dot + 1);
+    digits += frac;
+    exp10 -= long(frac.size());
+  }
+  if (digits.empty()) return std::nullopt;
+  for (char c : digits)
+    if (c < '0' || c > '9') return std::nullopt;
+  mpz_class num(digits, 10), pow10;
+  mpz_ui_pow_ui(pow10.get_mpz_t(), 10, unsigned(exp10 < 0 ? -exp10 : exp10));
+  Rational q = exp10 < 0 ? Rational(num, pow10) : Rational(num * pow10);
+  q.canonicalize();
+  return negative ? Rational(-q) : q;
+}
+}  // namespace bguard

@@ -39,3 +39,9 @@ inline double to_double(const Rational& q) { return q.get_d(); }
 inline double to_double(double v) { return v; }
 
 }  // namespace bguard
+
+namespace bguard {
+/// Parses a decimal number as written ("0.01", "1e-2", "-3.5E+4", "7") or a
+/// rational "p/q" into its exact value (0.01 is 1/100, not the double 0.01).
+std::optional<Rational> parse_decimal(std::string_view text);
+}  // namespace bguard

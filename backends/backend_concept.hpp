@@ -1,0 +1,47 @@
+// The backend concept: everything the Bézier Guarding steps need from a number
+// system, in one documented traits interface (after CGAL's Kernel concept).
+// The steps in backends/ are templates over a Backend; exact vs. inexact is a
+// type swap (ExactBackend / FloatBackend), never a copy of the code, and both
+// live in one binary so that they can be compared in one run.
+//
+// A model B provides:
+//   typename B::FT                 the number type of constructed coordinates
+//   static constexpr const char* name
+//   static FT from_rational(const Rational&)   input conversion (nearest for double)
+//   static Rational to_rational(const FT&)     exact value of an FT
+//   static bool is_finite(const FT&)
+//   static FT norm(const Vec2<FT>&)            the norm of Sec. 3.7 (1-norm: rational)
+//   static std::pair<double,double> to_interval(const FT&)   an enclosing double interval
+// and exact predicates (sign of the exact value for the FT inputs, never of a
+// rounded one), each counted in predicate_stats():
+//   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v)    sign of u x v
+//   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v)      sign of u . v
+//   static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r)
+//                                                  sign of (q-p) x (r-p), +1 = ccw
+//   static int compare(const FT& a, const FT& b)   -1, 0, +1
+#pragma once
+
+#include <concepts>
+#include <utility>
+
+#include "core/rational.hpp"
+#include "core/vec2.hpp"
+
+namespace bguard {
+
+template <class B>
+concept Backend = requires(const typename B::FT& a, const Vec2<typename B::FT>& u, const Rational& q) {
+  typename B::FT;
+  { B::name } -> std::convertible_to<const char*>;
+  { B::from_rational(q) } -> std::same_as<typename B::FT>;
+  { B::to_rational(a) } -> std::same_as<Rational>;
+  { B::is_finite(a) } -> std::same_as<bool>;
+  { B::norm(u) } -> std::same_as<typename B::FT>;
+  { B::to_interval(a) } -> std::same_as<std::pair<double, double>>;
+  { B::sign_cross(u, u) } -> std::same_as<int>;
+  { B::sign_dot(u, u) } -> std::same_as<int>;
+  { B::orientation(u, u, u) } -> std::same_as<int>;
+  { B::compare(a, a) } -> std::same_as<int>;
+};
+
+}  // namespace bguard

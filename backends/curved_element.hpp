@@ -1,0 +1,105 @@
+// Step (4) of BG Sec. 3.4: control points of a regular Bézier triangle of
+// order n over a guarding triangle (Sec. 3.3.1, Fig. 8).
+//
+// Frame: the guarded side is the left side of c = (p_0, ..., p_n) with guard
+// o, axis d, normal n, extreme control vectors s^+ and s^-. In the paper's
+// notation p_ij (i toward p_n, j toward o, k = n-i-j toward p_0):
+//   p_i0 = p_i,   p_ij = x_{i,n-j} (j > 0),   x_{i,j} = K_i cap L_j,
+// with K_i through q_i parallel to p_0 o, L_j through h_j = K_j cap p_n o
+// parallel to d, and the q_i on a line L (direction d) that separates o from
+// the control polygon and from r = dV_{n-1} cap p_n o; q_i lies in the
+// interior of the cone V_i (apex p_i, bounded by -s^- and s^+), at
+// t_i = (max(t_{i-1}, l_i) + min(r_i, 1)) / 2 along L.
+// Points that coincide by construction (x_{0,0} = o, x_{i,i} = h_i,
+// x_{i,n-1} = q_i, h_0 = o, h_{n-1} = q_{n-1}) are assigned, not recomputed,
+// so that shared corners and edges are bit-identical in the float backend.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "backends/guard.hpp"
+#include "core/mesh.hpp"
+
+namespace bguard {
+
+/// Writes the (n+1)(n+2)/2 control points of the guarding triangle with
+/// corners a = p_0, b = p_n, c = o (counter-clockwise) into `net`, in the
+/// bguard-mesh layout. Returns false if a needed intersection degenerates
+/// (parallel lines: only possible through rounding in the float backend).
+template <Backend B>
+bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Vec2<typename B::FT>* net) {
+  using FT = typename B::FT;
+  using V = Vec2<FT>;
+  const int n = int(c.size()) - 1;
+  const V& p0 = c.front();
+  const V& pn = c.back();
+  const V& o = g.o;
+  const V& d = g.axis.d;
+  const V& nn = g.axis.n;
+  // Paper index (i, j) -> layout (a-count = k, b-count = i, c-count = j).
+  auto put = [&](int i, int j, const V& v) { net[bernstein_index(n, n - i - j, i)] = v; };
+  for (int i = 0; i <= n; ++i) put(i, 0, c[i]);
+  if (n == 1) {
+    put(0, 1, o);
+    return true;
+  }
+  // r: where the boundary ray p_{n-1} + t s^+ of cone V_{n-1} meets p_n o.
+  const V e_po = o - p0, e_pn = o - pn;
+  V r = pn;
+  if (auto x = intersect_lines<B>(c[n - 1], g.axis.s_plus, pn, e_pn)) r = *x;
+  // L: n.y = level, halfway between o and the highest of the polygon and r.
+  FT low = dot(nn, r);
+  for (const V& p : c) {
+    const FT h = dot(nn, p);
+    if (B::compare(h, low) > 0) low = h;
+  }
+  const FT level = (dot(nn, o) + low) / FT(2);
+  const FT den0 = dot(nn, e_po), den1 = dot(nn, e_pn);
+  if (B::compare(den0, FT(0)) == 0 || B::compare(den1, FT(0)) == 0) return false;
+  std::vector<V> q(n), h(n);
+  q[0] = p0 + ((level - dot(nn, p0)) / den0) * e_po;
+  q[n - 1] = pn + ((level - dot(nn, pn)) / den1) * e_pn;
+  const V span = q[n - 1] - q[0];
+  const FT span_d = dot(d, span);
+  if (B::compare(span_d, FT(0)) == 0) return false;
+  auto param = [&](const V& y) { return FT(dot(d, y - q[0]) / span_d); };
+  // Parameter where the ray p_i + u v meets L, if it does (n.v > 0).
+  auto hit = [&](const V& p, const V& v) -> std::optional<FT> {
+    const FT nv = dot(nn, v);
+    if (B::compare(nv, FT(0)) <= 0) return std::nullopt;
+    return param(p + ((level - dot(nn, p)) / nv) * v);
+  };
+  FT t_prev = 0;
+  for (int i = 1; i <= n - 2; ++i) {
+    FT lower = t_prev, upper = 1;
+    if (auto l = hit(c[i], -g.axis.s_minus); l && B::compare(*l, lower) > 0) lower = *l;
+    if (auto rr = hit(c[i], g.axis.s_plus); rr && B::compare(*rr, upper) < 0) upper = *rr;
+    const FT t = (lower + upper) / FT(2);
+    q[i] = q[0] + t * span;
+    t_prev = t;
+  }
+  h[0] = o;
+  h[n - 1] = q[n - 1];
+  for (int i = 1; i <= n - 2; ++i) {
+    auto x = intersect_lines<B>(q[i], e_po, pn, e_pn);
+    if (!x) return false;
+    h[i] = *x;
+  }
+  // x_{i,m} for 0 <= i <= m <= n-1, stored as p_{i, n-m}.
+  for (int m = 0; m <= n - 1; ++m)
+    for (int i = 0; i <= m; ++i) {
+      V x;
+      if (i == m) x = h[m];
+      else if (m == n - 1) x = q[i];
+      else {
+        auto y = intersect_lines<B>(q[i], e_po, h[m], d);
+        if (!y) return false;
+        x = *y;
+      }
+      put(i, n - m, x);
+    }
+  return true;
+}
+
+}  // namespace bguard

@@ -1,0 +1,71 @@
+// Exact envelope conflict test for step (2) of BG Sec. 3.4: do two envelopes
+// intersect anywhere except at the curves' shared endpoints?
+//
+// Envelopes are convex (Def. 3.5: the parallelogram spanned by s^+ and s^-
+// at p_0 and p_n, with its two far corners pushed outward by the guard
+// offset, keeps inner angles < pi at p_0 and p_n). For convex polygons:
+//  * no shared endpoint: disjoint iff some edge of one has the other strictly
+//    on its outer side (2D separating-axis theorem for closed convex sets);
+//  * one shared endpoint v (a vertex of both): P cap Q = {v} iff the two
+//    tangent cones at v meet only in v (P lies in v + cone_P);
+//  * two shared endpoints: the chord between them lies in both, a conflict.
+// All decisions use the backend's exact predicates.
+#pragma once
+
+#include <array>
+
+#include "backends/backend_concept.hpp"
+
+namespace bguard {
+
+/// A convex envelope polygon, counter-clockwise, with the curve endpoints
+/// at positions 0 (p_0) and 2 (p_n). May contain collinear vertices.
+template <class FT>
+using Envelope = std::array<Vec2<FT>, 4>;
+
+namespace detail {
+
+template <Backend B>
+bool strictly_outside_some_edge(const Envelope<typename B::FT>& p, const Envelope<typename B::FT>& q) {
+  for (std::size_t e = 0; e < 4; ++e) {
+    const auto& a = p[e];
+    const auto& b = p[(e + 1) % 4];
+    if (a == b) continue;
+    bool all_right = true;
+    for (const auto& v : q)
+      if (B::orientation(a, b, v) >= 0) { all_right = false; break; }
+    if (all_right) return true;
+  }
+  return false;
+}
+
+/// Is ray r inside the closed cone from c1 counter-clockwise to c2 (angle in (0, pi))?
+template <Backend B>
+bool ray_in_cone(const Vec2<typename B::FT>& r, const Vec2<typename B::FT>& c1, const Vec2<typename B::FT>& c2) {
+  return B::sign_cross(c1, r) >= 0 && B::sign_cross(r, c2) >= 0;
+}
+
+}  // namespace detail
+
+/// True iff envelopes `p` and `q` intersect in a point other than a shared
+/// curve endpoint (`p[0]`, `p[2]` vs `q[0]`, `q[2]`).
+template <Backend B>
+bool envelopes_conflict(const Envelope<typename B::FT>& p, const Envelope<typename B::FT>& q) {
+  int pv = -1, qv = -1, shared = 0;
+  for (int i : {0, 2})
+    for (int j : {0, 2})
+      if (p[i] == q[j]) { ++shared; pv = i; qv = j; }
+  if (shared >= 2) return true;
+  if (shared == 0)
+    return !detail::strictly_outside_some_edge<B>(p, q) && !detail::strictly_outside_some_edge<B>(q, p);
+  // Tangent cones at the shared vertex v: from (next - v) counter-clockwise to (prev - v).
+  const auto& v = p[pv];
+  const auto p1 = p[(pv + 1) % 4] - v, p2 = p[(pv + 3) % 4] - v;
+  const auto q1 = q[(qv + 1) % 4] - v, q2 = q[(qv + 3) % 4] - v;
+  // A cone that is not strictly convex cannot be certified: treat as conflict.
+  if (B::sign_cross(p1, p2) <= 0 || B::sign_cross(q1, q2) <= 0) return true;
+  return detail::ray_in_cone<B>(p1, q1, q2) || detail::ray_in_cone<B>(p2, q1, q2) ||
+         detail::ray_in_cone<B>(q1, p1, p2) || detail::ray_in_cone<B>(q2, p1, p2);
+}
+
+}  // namespace bguard

@@ -1,0 +1,31 @@
+// The `exact` backend: GMP rationals throughout, 1-norm so that every
+// operation of the algorithm is rational (BG Sec. 3.7, "Numerical
+// Considerations"). Predicates are exact by construction; an interval filter
+// (CGAL::Interval_nt on CGAL::to_interval of each rational) answers most of
+// them without touching the big numbers.
+#pragma once
+
+#include <utility>
+
+#include "backends/backend_concept.hpp"
+
+namespace bguard {
+
+struct ExactBackend {
+  using FT = Rational;
+  static constexpr const char* name = "exact";
+
+  static FT from_rational(const Rational& q) { return q; }
+  static Rational to_rational(const FT& v) { return v; }
+  static bool is_finite(const FT&) { return true; }
+  static FT norm(const Vec2<FT>& v) { return l1_norm(v); }
+  /// An enclosing interval [lo, hi] in doubles (for bounding boxes and filters).
+  static std::pair<double, double> to_interval(const FT& v);
+
+  static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
+  static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
+  static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);
+  static int compare(const FT& a, const FT& b) { return cmp(a, b) < 0 ? -1 : (cmp(a, b) > 0 ? 1 : 0); }
+};
+
+}  // namespace bguard

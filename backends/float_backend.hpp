@@ -1,0 +1,33 @@
+// The `float` backend: double coordinates for every constructed point (control
+// points, guards, mesh points), exact predicates for every orientation and
+// intersection decision (BG Sec. 3.7, the paper's "Float" version). Predicates
+// use a static error-bound filter (Shewchuk's orient2d bound) with an exact
+// GMP fallback on the double inputs. The norm is the same 1-norm as in the
+// exact backend, so both backends run the same construction and differ only in
+// rounding (a differential test compares them).
+#pragma once
+
+#include <cmath>
+#include <utility>
+
+#include "backends/backend_concept.hpp"
+
+namespace bguard {
+
+struct FloatBackend {
+  using FT = double;
+  static constexpr const char* name = "float";
+
+  static FT from_rational(const Rational& q) { return q.get_d(); }
+  static Rational to_rational(const FT& v) { return rational_from_double(v); }
+  static bool is_finite(const FT& v) { return std::isfinite(v); }
+  static FT norm(const Vec2<FT>& v) { return std::fabs(v.x) + std::fabs(v.y); }
+  static std::pair<double, double> to_interval(const FT& v) { return {v, v}; }
+
+  static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
+  static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
+  static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);
+  static int compare(const FT& a, const FT& b) { return a < b ? -1 : (a > b ? 1 : 0); }
+};
+
+}  // namespace bguard

@@ -1,0 +1,58 @@
+// Guard points, guarding triangles and envelopes (BG Sec. 3.2, Defs. 3.3-3.5).
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "backends/curve_axis.hpp"
+
+namespace bguard {
+
+/// Intersection of the lines p + s*u and q + t*v, or nullopt if parallel
+/// (decided exactly). The point is constructed in B::FT.
+template <Backend B>
+std::optional<Vec2<typename B::FT>> intersect_lines(const Vec2<typename B::FT>& p, const Vec2<typename B::FT>& u,
+                                                   const Vec2<typename B::FT>& q, const Vec2<typename B::FT>& v) {
+  using FT = typename B::FT;
+  if (B::sign_cross(u, v) == 0) return std::nullopt;
+  const FT s = cross(q - p, v) / cross(u, v);
+  return p + s * u;
+}
+
+/// The guard of the left side of a guardable curve (Sec. 3.2):
+/// x = L^+ cap L^-, with L^+ through p_0 along s^+ and L^- through p_n along
+/// s^- (the midpoint of p_0 p_n when they are parallel, i.e. the curve is
+/// straight), and o = x + mu (w^2 / w_hat) n with w = |p_0 - p_n|.
+/// The right side's guard is this construction applied to the reversed curve.
+template <Backend B>
+struct SideGuard {
+  CurveAxis<B> axis;
+  Vec2<typename B::FT> x, o;
+};
+
+template <Backend B>
+SideGuard<B> left_guard(const Poly<typename B::FT>& c, const CurveAxis<B>& ax, const typename B::FT& mu,
+                        const typename B::FT& w_hat) {
+  using FT = typename B::FT;
+  const auto& p0 = c.front();
+  const auto& pn = c.back();
+  SideGuard<B> g{ax, {}, {}};
+  if (auto x = intersect_lines<B>(p0, ax.s_plus, pn, ax.s_minus)) g.x = *x;
+  else g.x = (p0 + pn) / FT(2);
+  const FT w = B::norm(p0 - pn);
+  g.o = g.x + (mu * (w * w / w_hat)) * ax.n;
+  return g;
+}
+
+template <class FT>
+Poly<FT> reversed(const Poly<FT>& c) { return Poly<FT>(c.rbegin(), c.rend()); }
+
+/// Envelope height |n.(o_l - o_r)| (Sec. 3.4, Remark "envelope size"), used to
+/// pick which of two conflicting curves to bisect.
+template <Backend B>
+typename B::FT envelope_height(const SideGuard<B>& left, const SideGuard<B>& right) {
+  using std::abs;
+  return abs(dot(left.axis.n, left.o - right.o));
+}
+
+}  // namespace bguard

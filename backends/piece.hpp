@@ -1,0 +1,87 @@
+// A curve piece: a sub-curve of one input curve, with its guards and envelope
+// (the unit the steps (1)-(4) of BG Sec. 3.4 work on).
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "backends/envelope_intersection.hpp"
+#include "backends/guard.hpp"
+
+namespace bguard {
+
+/// Axis-aligned box in doubles that encloses a polygon with exact coordinates
+/// (rounded outward), for the spatial search of step (2).
+struct Box2 {
+  double xmin, ymin, xmax, ymax;
+};
+
+template <Backend B>
+struct Piece {
+  using FT = typename B::FT;
+  std::size_t curve = 0;     ///< position of the input curve in the file
+  int depth = 0;             ///< number of bisections from the input curve
+  Rational s0 = 0, s1 = 1;   ///< parameter interval in the input curve's own parameter
+  Poly<FT> c;                ///< control points, degree n
+  bool guard_left = true, guard_right = true;  ///< sides that get a guarding triangle
+  FT w_hat{};                ///< the curve's initial width (Sec. 3.2), fixed during step (2)
+  // Filled by make_guarded():
+  SideGuard<B> left, right;  ///< left guard o_l; right guard o_r = construction on the reversed curve
+  FT height{};               ///< envelope height |n.(o_l - o_r)|
+  Envelope<FT> envelope{};   ///< [p_0, o_r, p_n, o_l], one-sided: the unguarded corner is x of that side
+  Box2 box{};
+};
+
+/// Computes guards, envelope and box of a guardable piece. Precondition:
+/// curve_axis(p.c) exists and p.w_hat > 0. Returns false if the float
+/// backend produced a non-finite or degenerate construction.
+template <Backend B>
+bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
+  using FT = typename B::FT;
+  const auto ax = curve_axis<B>(p.c);
+  if (!ax) return false;
+  const Poly<FT> rc = reversed(p.c);
+  const auto rax = curve_axis<B>(rc);
+  if (!rax) return false;
+  p.left = left_guard<B>(p.c, *ax, mu, p.w_hat);
+  p.right = left_guard<B>(rc, *rax, mu, p.w_hat);
+  p.height = envelope_height<B>(p.left, p.right);
+  // One-sided envelope (closed mode, Sec. 3.4 Remark "closed domain"): the
+  // unguarded side keeps the parallelogram corner x, which still encloses
+  // the control polygon and hence the curve.
+  const Vec2<FT>& ol = p.guard_left ? p.left.o : p.left.x;
+  const Vec2<FT>& orr = p.guard_right ? p.right.o : p.right.x;
+  p.envelope = {p.c.front(), orr, p.c.back(), ol};
+  double b[4] = {1e308, 1e308, -1e308, -1e308};
+  for (const auto& v : p.envelope) {
+    if (!B::is_finite(v.x) || !B::is_finite(v.y)) return false;
+    const auto ix = B::to_interval(v.x), iy = B::to_interval(v.y);
+    b[0] = std::min(b[0], ix.first);
+    b[1] = std::min(b[1], iy.first);
+    b[2] = std::max(b[2], ix.second);
+    b[3] = std::max(b[3], iy.second);
+  }
+  p.box = {b[0], b[1], b[2], b[3]};
+  return B::is_finite(p.height);
+}
+
+/// Bisects a piece at t = 1/2 (Sec. 3.2): two children with the parent's
+/// sides and w_hat, parameter intervals halved exactly.
+template <Backend B>
+std::pair<Piece<B>, Piece<B>> bisect_piece(const Piece<B>& p) {
+  auto [l, r] = bisect(p.c);
+  Piece<B> a, b;
+  a.curve = b.curve = p.curve;
+  a.depth = b.depth = p.depth + 1;
+  const Rational mid = (p.s0 + p.s1) / 2;
+  a.s0 = p.s0; a.s1 = mid;
+  b.s0 = mid;  b.s1 = p.s1;
+  a.c = std::move(l);
+  b.c = std::move(r);
+  a.guard_left = b.guard_left = p.guard_left;
+  a.guard_right = b.guard_right = p.guard_right;
+  a.w_hat = b.w_hat = p.w_hat;
+  return {std::move(a), std::move(b)};
+}
+
+}  // namespace bguard

@@ -1,0 +1,391 @@
+#include "backends/pipeline.hpp"
+
+#include <chrono>
+#include <map>
+#include <set>
+
+#include "backends/bisect_until_guardable.hpp"
+#include "backends/curved_element.hpp"
+#include "backends/domain_sides.hpp"
+#include "backends/net_sectors.hpp"
+#include "backends/resolve_envelope_conflicts.hpp"
+#include "backends/straight_element.hpp"
+#include "backends/triangulate_domain.hpp"
+#include "core/input_checks.hpp"
+
+namespace bguard {
+
+const char* step_name(Step s) {
+  switch (s) {
+    case Step::input: return "input";
+    case Step::bisect_until_guardable: return "step1_bisect_until_guardable";
+    case Step::resolve_envelope_conflicts: return "step2_resolve_envelope_conflicts";
+    case Step::triangulate: return "step3_triangulate";
+    case Step::curved_elements: return "step4_curved_elements";
+    case Step::straight_elements: return "step5_straight_elements";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string curve_label(const CurveSet& set, std::size_t k) {
+  std::string s = "curve " + std::to_string(k);
+  if (set.curves[k].id != std::to_string(k)) s += " (id \"" + set.curves[k].id + "\")";
+  return s;
+}
+
+template <Backend B>
+class Mesher {
+ public:
+  using FT = typename B::FT;
+  using V = Vec2<FT>;
+
+  Mesher(const CurveSet& set, const PipelineOptions& opt) : set_(set), opt_(opt) {}
+
+  PipelineResult<FT> run() {
+    const auto t_all = Clock::now();
+    predicate_stats() = {};
+    res_.stats.input_curves = set_.curves.size();
+    try {
+      if (prepare() && step(Step::bisect_until_guardable) && step1() && step(Step::resolve_envelope_conflicts) &&
+          step2() && step(Step::triangulate) && step3() && step(Step::curved_elements) && step4() &&
+          step(Step::straight_elements) && step5()) {
+        res_.ok = true;
+        assemble();
+      }
+    } catch (const std::exception& e) {
+      // Non-finite float constructions reach the predicates as exceptions:
+      // the step that was running fails, with the reason.
+      fail(current_, std::string("numerical failure: ") + e.what());
+    }
+    res_.stats.predicates = predicate_stats();
+    res_.stats.ms_total = ms_since(t_all);
+    return std::move(res_);
+  }
+
+ private:
+  bool step(Step s) {
+    current_ = s;
+    return true;
+  }
+
+  bool fail(Step s, std::string why) {
+    res_.ok = false;
+    res_.failed_step = s;
+    res_.reason = std::move(why);
+    return false;
+  }
+
+  // --- input: format constraints of the polynomial pipeline, Sec. 3.1 checks, domain sides
+  bool prepare() {
+    const auto t0 = Clock::now();
+    for (std::size_t k = 0; k < set_.curves.size(); ++k)
+      if (!set_.curves[k].is_polynomial())
+        return fail(Step::input, curve_label(set_, k) +
+                                     ": has non-unit weights (a rational curve); the polynomial Bézier Guarding "
+                                     "backends refuse it until the rational backends (RBG 2022) exist");
+    if (opt_.check_input) {
+      const InputCheckResult chk = check_input_assumptions(set_);
+      if (!chk.ok()) {
+        std::string why = chk.violations.front().message;
+        if (chk.violations.size() > 1) why += " (and " + std::to_string(chk.violations.size() - 1) + " more violations)";
+        return fail(Step::input, why);
+      }
+    }
+    degree_ = int(set_.max_degree());
+    exact_curves_.reserve(set_.curves.size());
+    for (const auto& c : set_.curves)
+      exact_curves_.push_back(elevate_to(restrict_to(c.poles, c.t_start, c.t_end), std::size_t(degree_)));
+    const DomainMode requested = opt_.domain != DomainMode::auto_detect ? opt_.domain : set_.domain;
+    sides_ = decide_domain_sides(set_, exact_curves_, requested);
+    if (!sides_.error.empty())
+      return fail(Step::input, (sides_.error_curve >= 0 ? curve_label(set_, std::size_t(sides_.error_curve)) + ": " : "") +
+                                   sides_.error);
+    res_.domain = sides_.mode;
+    mu_ = B::from_rational(opt_.mu);
+    res_.stats.ms_input_checks = ms_since(t0);
+    return true;
+  }
+
+  // --- step (1)
+  bool step1() {
+    const auto t0 = Clock::now();
+    for (std::size_t k = 0; k < exact_curves_.size(); ++k) {
+      Piece<B> root;
+      root.curve = k;
+      root.s0 = set_.curves[k].t_start;
+      root.s1 = set_.curves[k].t_end;
+      root.c = convert_poly<FT>(exact_curves_[k]);
+      root.guard_left = sides_.sides[k].left;
+      root.guard_right = sides_.sides[k].right;
+      const std::size_t first = pieces_.size();
+      if (std::string err = bisect_until_guardable(root, opt_, pieces_, res_.stats.bisections_step1); !err.empty())
+        return fail(Step::bisect_until_guardable, curve_label(set_, k) + ": " + err);
+      // The initial width w_hat (Sec. 3.2) is each guardable curve's width as
+      // step (2) starts; it stays fixed under the bisections of step (2).
+      for (std::size_t i = first; i < pieces_.size(); ++i) {
+        Piece<B>& p = pieces_[i];
+        p.w_hat = B::norm(p.c.front() - p.c.back());
+        res_.stats.max_depth = std::max(res_.stats.max_depth, p.depth);
+        if (!make_guarded(p, mu_))
+          return fail(Step::bisect_until_guardable, curve_label(set_, k) + ": degenerate guard construction on [" +
+                                                        rational_to_string(p.s0) + ", " + rational_to_string(p.s1) + "]");
+      }
+    }
+    res_.stats.pieces_after_step1 = pieces_.size();
+    res_.stats.ms_step1 = ms_since(t0);
+    return true;
+  }
+
+  // --- step (2)
+  bool step2() {
+    const auto t0 = Clock::now();
+    if (std::string err = resolve_envelope_conflicts(pieces_, mu_, opt_, res_.stats); !err.empty())
+      return fail(Step::resolve_envelope_conflicts, err);
+    res_.stats.pieces = pieces_.size();
+    res_.stats.ms_step2 = ms_since(t0);
+    return true;
+  }
+
+  std::size_t vertex_id(const V& p) {
+    auto [it, inserted] = vertex_index_.try_emplace(p, vertices_.size());
+    if (inserted) vertices_.push_back(p);
+    return it->second;
+  }
+
+  static std::pair<std::size_t, std::size_t> key(std::size_t a, std::size_t b) { return {std::min(a, b), std::max(a, b)}; }
+
+  // --- step (3)
+  bool step3() {
+    const auto t0 = Clock::now();
+    std::vector<std::pair<std::size_t, std::size_t>> constraints;
+    for (std::size_t i = 0; i < pieces_.size(); ++i) {
+      const Piece<B>& p = pieces_[i];
+      const std::size_t a = vertex_id(p.c.front()), b = vertex_id(p.c.back());
+      for (int side = 0; side < 2; ++side) {
+        if (!(side == 0 ? p.guard_left : p.guard_right)) continue;
+        const std::size_t o = vertex_id(side == 0 ? p.left.o : p.right.o);
+        // Guarding triangle, counter-clockwise: left (p_0, p_n, o_l), right (p_n, p_0, o_r).
+        guards_.push_back(GuardTri{i, side, side == 0 ? a : b, side == 0 ? b : a, o});
+        constraints.push_back({a, o});
+        constraints.push_back({o, b});
+        guard_edges_.insert(key(a, o));
+        guard_edges_.insert(key(o, b));
+      }
+    }
+    if (sides_.mode == DomainMode::bbox) {
+      // A rectangle strictly around all envelopes, 10% margin.
+      V lo = pieces_.front().envelope[0], hi = lo;
+      for (const auto& p : pieces_)
+        for (const V& v : p.envelope) {
+          if (B::compare(v.x, lo.x) < 0) lo.x = v.x;
+          if (B::compare(v.y, lo.y) < 0) lo.y = v.y;
+          if (B::compare(v.x, hi.x) > 0) hi.x = v.x;
+          if (B::compare(v.y, hi.y) > 0) hi.y = v.y;
+        }
+      FT size = hi.x - lo.x;
+      if (B::compare(hi.y - lo.y, size) > 0) size = hi.y - lo.y;
+      const FT margin = size / FT(10);
+      rect_ = {V(FT(lo.x - margin), FT(lo.y - margin)), V(FT(hi.x + margin), FT(hi.y + margin))};
+      const std::size_t c0 = vertex_id(rect_[0]), c1 = vertex_id(V(rect_[1].x, rect_[0].y)), c2 = vertex_id(rect_[1]),
+                        c3 = vertex_id(V(rect_[0].x, rect_[1].y));
+      constraints.insert(constraints.end(), {{c0, c1}, {c1, c2}, {c2, c3}, {c3, c0}});
+    }
+    DomainTriangulation tri = triangulate_domain<B>(vertices_, constraints);
+    if (!tri.error.empty()) return fail(Step::triangulate, tri.error);
+    // Split triangles edge-adjacent to two (or three) guarding triangles at
+    // their centroid, so every straight triangle touches at most one (Sec. 3.4 (3)).
+    for (const auto& f : tri.faces) {
+      int g = 0;
+      for (int e = 0; e < 3; ++e) g += guard_edges_.count(key(f[e], f[(e + 1) % 3])) ? 1 : 0;
+      if (g < 2) {
+        straight_.push_back(f);
+        continue;
+      }
+      const V& a = vertices_[f[0]];
+      const V& b = vertices_[f[1]];
+      const V& c = vertices_[f[2]];
+      const V m{FT((FT(a.x + b.x) + c.x) / FT(3)), FT((FT(a.y + b.y) + c.y) / FT(3))};
+      const std::size_t before = vertices_.size();
+      const std::size_t mi = vertex_id(m);
+      if (mi < before) return fail(Step::triangulate, "centroid of a split triangle coincides with a vertex (rounding)");
+      straight_.push_back({f[0], f[1], mi});
+      straight_.push_back({f[1], f[2], mi});
+      straight_.push_back({f[2], f[0], mi});
+      ++res_.stats.split_triangles;
+    }
+    res_.stats.ms_step3 = ms_since(t0);
+    return true;
+  }
+
+  /// Edge control points of mesh edge (u -> v), n+1 points; stored once per
+  /// undirected edge in direction min -> max.
+  void store_edge(std::size_t u, std::size_t v, std::vector<V> pts) {
+    if (u > v) {
+      std::reverse(pts.begin(), pts.end());
+      std::swap(u, v);
+    }
+    edge_points_.emplace(std::make_pair(u, v), std::move(pts));
+  }
+  const std::vector<V>& edge(std::size_t u, std::size_t v, bool& reversed_out) {
+    reversed_out = u > v;
+    auto it = edge_points_.find(key(u, v));
+    if (it == edge_points_.end()) {  // an edge between straight triangles: uniform (linear) points
+      const V& a = vertices_[std::min(u, v)];
+      const V& b = vertices_[std::max(u, v)];
+      std::vector<V> pts;
+      for (int t = 0; t <= degree_; ++t) pts.push_back(linear_point<B>(a, b, a, degree_, t, 0));
+      it = edge_points_.emplace(key(u, v), std::move(pts)).first;
+    }
+    return it->second;
+  }
+
+  // --- step (4)
+  bool step4() {
+    const auto t0 = Clock::now();
+    const int n = degree_;
+    const std::size_t m = triangle_point_count(n);
+    curved_nets_.resize(guards_.size() * m);
+    for (std::size_t g = 0; g < guards_.size(); ++g) {
+      const GuardTri& gt = guards_[g];
+      const Piece<B>& p = pieces_[gt.piece];
+      V* net = &curved_nets_[g * m];
+      const bool ok = gt.side == 0 ? curved_element_net<B>(p.c, p.left, net)
+                                   : curved_element_net<B>(reversed(p.c), p.right, net);
+      if (!ok || !satisfies_prop39<B>(net, n))
+        return fail(Step::curved_elements, curve_label(set_, p.curve) + ": guarding triangle on [" +
+                                               rational_to_string(p.s0) + ", " + rational_to_string(p.s1) +
+                                               "] (" + (gt.side == 0 ? "left" : "right") +
+                                               " side) violates the Prop. 3.9 premise (numerical degeneracy)");
+      // Straight edges b->c (p_n -> o) and c->a (o -> p_0), shared with straight triangles.
+      std::vector<V> bc, ca;
+      for (int t = 0; t <= n; ++t) {
+        bc.push_back(net[bernstein_index(n, 0, n - t)]);
+        ca.push_back(net[bernstein_index(n, t, 0)]);
+      }
+      store_edge(gt.b, gt.o, std::move(bc));
+      store_edge(gt.o, gt.a, std::move(ca));
+    }
+    res_.stats.curved_elements = guards_.size();
+    res_.stats.ms_step4 = ms_since(t0);
+    return true;
+  }
+
+  // --- step (5)
+  bool step5() {
+    const auto t0 = Clock::now();
+    const int n = degree_;
+    const std::size_t m = triangle_point_count(n);
+    straight_nets_.resize(straight_.size() * m);
+    for (std::size_t s = 0; s < straight_.size(); ++s) {
+      auto& f = straight_[s];
+      // Rotate so that the guard edge, if any, is (a, b).
+      for (int r = 0; r < 3; ++r) {
+        if (guard_edges_.count(key(f[0], f[1]))) break;
+        std::rotate(f.begin(), f.begin() + 1, f.end());
+      }
+      V* net = &straight_nets_[s * m];
+      // Edges a->b (i from n down: layout (n-t, t, 0)), b->c ((0, n-t, t)), c->a ((t, 0, n-t)).
+      for (int e = 0; e < 3; ++e) {
+        bool rev = false;
+        const auto& pts = edge(f[e], f[(e + 1) % 3], rev);
+        for (int t = 0; t <= n; ++t) {
+          const V& v = pts[rev ? n - t : t];
+          const int i = e == 0 ? n - t : (e == 1 ? 0 : t);
+          const int j = e == 0 ? t : (e == 1 ? n - t : 0);
+          net[bernstein_index(n, i, j)] = v;
+        }
+      }
+      straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], n, net);
+      if (!satisfies_prop39<B>(net, n))
+        return fail(Step::straight_elements, "straight triangle " + std::to_string(s) +
+                                                 " violates the Prop. 3.9 premise (numerical degeneracy)");
+    }
+    res_.stats.straight_elements = straight_.size();
+    res_.stats.ms_step5 = ms_since(t0);
+    return true;
+  }
+
+  void assemble() {
+    Mesh<FT>& mesh = res_.mesh;
+    mesh.degree = degree_;
+    mesh.domain = sides_.mode;
+    if (sides_.mode == DomainMode::bbox) mesh.rectangle = rect_;
+    mesh.vertices = vertices_;
+    const std::size_t m = triangle_point_count(degree_);
+    mesh.triangles.reserve(guards_.size() + straight_.size());
+    mesh.control_points.reserve((guards_.size() + straight_.size()) * m);
+    for (std::size_t g = 0; g < guards_.size(); ++g) {
+      const GuardTri& gt = guards_[g];
+      const Piece<B>& p = pieces_[gt.piece];
+      mesh.triangles.push_back({std::int64_t(gt.a), std::int64_t(gt.b), std::int64_t(gt.o)});
+      mesh.curved.push_back(1);
+      mesh.control_points.insert(mesh.control_points.end(), curved_nets_.begin() + std::ptrdiff_t(g * m),
+                                 curved_nets_.begin() + std::ptrdiff_t((g + 1) * m));
+      CurveEdge ce;
+      ce.triangle = std::int64_t(g);
+      ce.edge = 0;
+      ce.curve = std::int64_t(p.curve);
+      ce.t0 = gt.side == 0 ? p.s0 : p.s1;
+      ce.t1 = gt.side == 0 ? p.s1 : p.s0;
+      mesh.curve_edges.push_back(std::move(ce));
+    }
+    for (std::size_t s = 0; s < straight_.size(); ++s) {
+      const auto& f = straight_[s];
+      mesh.triangles.push_back({std::int64_t(f[0]), std::int64_t(f[1]), std::int64_t(f[2])});
+      mesh.curved.push_back(0);
+      mesh.control_points.insert(mesh.control_points.end(), straight_nets_.begin() + std::ptrdiff_t(s * m),
+                                 straight_nets_.begin() + std::ptrdiff_t((s + 1) * m));
+    }
+    res_.stats.vertices = vertices_.size();
+  }
+
+  struct GuardTri {
+    std::size_t piece;
+    int side;  // 0 left, 1 right
+    std::size_t a, b, o;
+  };
+
+  const CurveSet& set_;
+  const PipelineOptions& opt_;
+  Step current_ = Step::input;
+  PipelineResult<FT> res_;
+  int degree_ = 1;
+  FT mu_{};
+  std::vector<Poly<Rational>> exact_curves_;
+  DomainSides sides_;
+  std::vector<Piece<B>> pieces_;
+  std::vector<V> vertices_;
+  std::map<V, std::size_t> vertex_index_;
+  std::vector<GuardTri> guards_;
+  std::set<std::pair<std::size_t, std::size_t>> guard_edges_;
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<V>> edge_points_;
+  std::vector<std::array<std::size_t, 3>> straight_;
+  std::array<V, 2> rect_{};
+  std::vector<V> curved_nets_, straight_nets_;
+};
+
+}  // namespace
+
+template <Backend B>
+PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const PipelineOptions& opt) {
+  try {
+    return Mesher<B>(input, opt).run();
+  } catch (const std::exception& e) {
+    PipelineResult<typename B::FT> r;
+    r.failed_step = Step::input;
+    r.reason = std::string("internal error: ") + e.what();
+    return r;
+  }
+}
+
+template PipelineResult<Rational> run_pipeline<ExactBackend>(const CurveSet&, const PipelineOptions&);
+template PipelineResult<double> run_pipeline<FloatBackend>(const CurveSet&, const PipelineOptions&);
+
+}  // namespace bguard

@@ -1,0 +1,100 @@
+// Step (2) of BG Sec. 3.4: while two envelopes intersect except at the
+// curves' shared endpoints, bisect the curve with the larger envelope height
+// (Remark "envelope size"). Terminates by Prop. 3.8.
+//
+// Candidate pairs come from an R-tree over the envelopes' outward-rounded
+// bounding boxes (the paper uses an interval tree, Sec. 5.5), never from an
+// all-pairs loop. Every piece is checked once against every piece alive when
+// it is dequeued; pieces created later check themselves against it, so when
+// the queue is empty no conflicting pair remains.
+#pragma once
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "backends/piece.hpp"
+#include "backends/pipeline_types.hpp"
+
+namespace bguard {
+
+/// In: guarded pieces (make_guarded done). Out: the conflict-free set, sorted
+/// by (curve, parameter). Returns "" or the reason of a failure.
+template <Backend B>
+std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const typename B::FT& mu,
+                                       const PipelineOptions& opt, PipelineStats& stats) {
+  namespace bg = boost::geometry;
+  namespace bgi = boost::geometry::index;
+  using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+  using BBox = bg::model::box<BPoint>;
+  using Entry = std::pair<BBox, std::size_t>;
+  auto to_box = [](const Box2& b) { return BBox(BPoint(b.xmin, b.ymin), BPoint(b.xmax, b.ymax)); };
+
+  std::vector<char> alive(pieces.size(), 1);
+  std::vector<Entry> entries;
+  entries.reserve(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) entries.emplace_back(to_box(pieces[i].box), i);
+  bgi::rtree<Entry, bgi::rstar<16>> tree(entries.begin(), entries.end());
+  std::deque<std::size_t> queue;
+  for (std::size_t i = 0; i < pieces.size(); ++i) queue.push_back(i);
+  std::vector<Entry> hits;
+
+  auto bisect_at = [&](std::size_t k) -> std::string {
+    if (pieces[k].depth >= opt.max_depth)
+      return "curve " + std::to_string(pieces[k].curve) + ": envelope conflicts not resolved after " +
+             std::to_string(pieces[k].depth) + " bisections (budget max_depth)";
+    if (pieces.size() + 2 > opt.max_pieces) return "more than max_pieces curve pieces needed";
+    tree.remove(Entry(to_box(pieces[k].box), k));
+    alive[k] = 0;
+    auto [a, b] = bisect_piece(pieces[k]);
+    ++stats.bisections_step2;
+    for (Piece<B>* child : {&a, &b}) {
+      if (!make_guarded(*child, mu))
+        return "curve " + std::to_string(child->curve) + ": bisection produced a sub-curve on [" +
+               rational_to_string(child->s0) + ", " + rational_to_string(child->s1) +
+               "] that is not guardable or has a degenerate envelope (numerical rounding; Lemma 3.6 holds exactly)";
+    }
+    for (Piece<B>* child : {&a, &b}) {
+      const std::size_t id = pieces.size();
+      stats.max_depth = std::max(stats.max_depth, child->depth);
+      pieces.push_back(std::move(*child));
+      alive.push_back(1);
+      tree.insert(Entry(to_box(pieces[id].box), id));
+      queue.push_back(id);
+    }
+    return "";
+  };
+
+  while (!queue.empty()) {
+    const std::size_t i = queue.front();
+    queue.pop_front();
+    if (!alive[i]) continue;
+    hits.clear();
+    tree.query(bgi::intersects(to_box(pieces[i].box)), std::back_inserter(hits));
+    std::sort(hits.begin(), hits.end(), [](const Entry& a, const Entry& b) { return a.second < b.second; });
+    for (const Entry& h : hits) {
+      const std::size_t j = h.second;
+      if (j == i || !alive[j]) continue;
+      ++stats.envelope_tests;
+      if (!envelopes_conflict<B>(pieces[i].envelope, pieces[j].envelope)) continue;
+      // Bisect the one with the larger envelope height; on a tie, the piece under test.
+      const bool bisect_j = B::compare(pieces[j].height, pieces[i].height) > 0;
+      if (std::string err = bisect_at(bisect_j ? j : i); !err.empty()) return err;
+      if (!bisect_j) break;  // i is gone; its children are queued
+    }
+  }
+  std::vector<Piece<B>> out;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (alive[i]) out.push_back(std::move(pieces[i]));
+  std::sort(out.begin(), out.end(), [](const Piece<B>& a, const Piece<B>& b) {
+    return a.curve != b.curve ? a.curve < b.curve : a.s0 < b.s0;
+  });
+  pieces = std::move(out);
+  return "";
+}
+
+}  // namespace bguard

@@ -1,0 +1,127 @@
+// bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]
+//             [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]
+#include <cstdio>
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "backends/pipeline.hpp"
+#include "cli/commands.hpp"
+#include "backends/stats_json.hpp"
+#include "core/curve_io.hpp"
+#include "core/mesh_io.hpp"
+
+namespace bguard::cli {
+
+namespace {
+
+int usage_error(const std::string& why) {
+  std::fprintf(stderr,
+               "bguard mesh: %s\n"
+               "usage: bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]\n"
+               "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n",
+               why.c_str());
+  return kExitUsage;
+}
+
+template <class FT>
+int finish(const PipelineResult<FT>& r, const std::string& input, const std::string& out, const std::string& stats_path,
+           const std::string& backend, const std::string& mu_text, double ms_read) {
+  const int code = r.ok ? kExitOk : (r.failed_step == Step::input ? kExitInvalidInput : kExitStepFailed);
+  std::string meta = "{\"backend\": \"" + backend + "\", \"mu\": \"" + mu_text + "\", \"input\": " +
+                     nlohmann::json(input).dump() + "}";
+  double ms_write = 0;
+  if (r.ok) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      write_file_atomically(out, mesh_to_json(r.mesh, meta));
+    } catch (const IoError& e) {
+      std::fprintf(stderr, "bguard mesh: %s\n", e.what());
+      return kExitIo;
+    }
+    ms_write = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (!stats_path.empty()) {
+    try {
+      write_file_atomically(stats_path, mesh_stats_json(r.ok, r.failed_step, r.reason, r.domain, r.stats, backend,
+                                                        mu_text, input, ms_read, ms_write));
+    } catch (const IoError& e) {
+      std::fprintf(stderr, "bguard mesh: %s\n", e.what());
+      return kExitIo;
+    }
+  }
+  if (r.ok) {
+    std::printf("bguard mesh: %s -> %s (%s, mu %s, %s domain): %zu curved + %zu straight elements, degree %d, "
+                "%zu + %zu bisections, %.1f ms\n",
+                input.c_str(), out.c_str(), backend.c_str(), mu_text.c_str(), to_string(r.domain),
+                r.stats.curved_elements, r.stats.straight_elements, r.mesh.degree, r.stats.bisections_step1,
+                r.stats.bisections_step2, r.stats.ms_total);
+  } else {
+    std::fprintf(stderr, "bguard mesh: %s: failed in %s: %s\n", input.c_str(), step_name(r.failed_step),
+                 r.reason.c_str());
+  }
+  return code;
+}
+
+}  // namespace
+
+int run_mesh(int argc, char** argv) {
+  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto";
+  bool check = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string& dst) {
+      if (i + 1 >= argc) return false;
+      dst = argv[++i];
+      return true;
+    };
+    if (a == "-o" || a == "--output") { if (!value(out)) return usage_error("-o needs a path"); }
+    else if (a == "--backend") { if (!value(backend)) return usage_error("--backend needs a name"); }
+    else if (a == "--mu") { if (!value(mu_text)) return usage_error("--mu needs a number"); }
+    else if (a == "--domain") { if (!value(domain)) return usage_error("--domain needs auto|closed|bbox"); }
+    else if (a == "--stats") { if (!value(stats)) return usage_error("--stats needs a path"); }
+    else if (a == "--no-input-check") check = false;
+    else if (a == "-h" || a == "--help") return usage_error("help"), kExitOk;
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else if (input.empty()) input = a;
+    else return usage_error("more than one input file");
+  }
+  if (input.empty()) return usage_error("no input file");
+  if (out.empty()) return usage_error("no output file (-o MESH.json)");
+  PipelineOptions opt;
+  const auto mu = parse_decimal(mu_text);
+  if (!mu || *mu <= 0) return usage_error("--mu must be a positive number, got '" + mu_text + "'");
+  opt.mu = *mu;
+  if (domain == "auto") opt.domain = DomainMode::auto_detect;
+  else if (domain == "closed") opt.domain = DomainMode::closed;
+  else if (domain == "bbox") opt.domain = DomainMode::bbox;
+  else return usage_error("--domain must be auto, closed or bbox");
+  opt.check_input = check;
+  if (backend != "exact" && backend != "float") return usage_error("unknown backend '" + backend + "' (exact, float)");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  CurveSet set;
+  try {
+    set = read_curves(input);
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "bguard mesh: %s\n", e.what());
+    return kExitIo;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "bguard mesh: %s\n", e.what());
+    if (!stats.empty()) {
+      try {
+        write_file_atomically(stats, mesh_stats_json(false, Step::input, e.what(), DomainMode::auto_detect,
+                                                     PipelineStats{}, backend, mu_text, input, 0, 0));
+      } catch (const IoError&) {
+      }
+    }
+    return kExitInvalidInput;
+  }
+  const double ms_read = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (backend == "exact") return finish(run_pipeline<ExactBackend>(set, opt), input, out, stats, backend, mu_text, ms_read);
+  return finish(run_pipeline<FloatBackend>(set, opt), input, out, stats, backend, mu_text, ms_read);
+}
+
+}  // namespace bguard::cli
