@@ -1,0 +1,386 @@
+#include "verify/jacobian_bound.hpp"
+
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <queue>
+
+#include "verify/interval_util.hpp"
+
+namespace bguard::verify {
+
+const char* to_string(ElementStatus s) {
+  switch (s) {
+    case ElementStatus::certified_regular: return "certified_regular";
+    case ElementStatus::certified_irregular: return "certified_irregular";
+    case ElementStatus::undecided: return "undecided";
+  }
+  return "?";
+}
+
+int det_degree(int n, bool rational) { return rational ? 3 * n - 3 : 2 * n - 2; }
+
+namespace {
+
+using I = CGAL::Interval_nt<false>;
+
+/// Multi-indices of degree d in the documented layout, with multinomials.
+struct Simplex {
+  int d = 0;
+  std::vector<std::array<int, 3>> idx;   // (i, j, k) at each layout position
+  std::vector<mpz_class> multinomial;    // d! / (i! j! k!)
+  explicit Simplex(int d_) : d(d_) {
+    idx.resize(triangle_point_count(d));
+    multinomial.resize(idx.size());
+    for (int i = d; i >= 0; --i)
+      for (int j = d - i; j >= 0; --j) {
+        const std::size_t p = bernstein_index(d, i, j);
+        idx[p] = {i, j, d - i - j};
+        mpz_class f, a, b, c;
+        mpz_fac_ui(f.get_mpz_t(), d);
+        mpz_fac_ui(a.get_mpz_t(), i);
+        mpz_fac_ui(b.get_mpz_t(), j);
+        mpz_fac_ui(c.get_mpz_t(), d - i - j);
+        multinomial[p] = f / (a * b * c);
+      }
+  }
+  std::size_t at(int i, int j) const { return bernstein_index(d, i, j); }
+};
+
+/// Product tables for the det J coefficient formulas of degree-n triangles.
+struct Tables {
+  int n = 1;
+  Simplex s1{0}, sn{0}, sm{0}, sr{0};  // degree n-1, n, 2n-2, 3n-3
+  // Polynomial: pairs (a, b) of degree n-1 -> g = a+b of degree 2n-2, weight M(a)M(b).
+  std::vector<std::uint32_t> pair_g;
+  std::vector<mpz_class> pair_w;
+  std::vector<double> pair_wd;  // exact double copy when all weights < 2^53
+  bool weights_exact_double = true;
+  std::vector<Rational> scale_m;   // n^2 / M(g) for degree 2n-2
+  std::vector<I> scale_m_i;        // enclosure of n^2 / M(g)
+  // index into the degree-n net of a + e_a, a + e_b, a + e_c for each a of degree n-1
+  std::vector<std::array<std::uint32_t, 3>> up;
+  explicit Tables(int n_) : n(n_), s1(n_ - 1), sn(n_), sm(2 * n_ - 2), sr(3 * n_ - 3) {
+    const std::size_t N1 = s1.idx.size();
+    up.resize(N1);
+    for (std::size_t a = 0; a < N1; ++a) {
+      auto [i, j, k] = s1.idx[a];
+      up[a] = {std::uint32_t(sn.at(i + 1, j)), std::uint32_t(sn.at(i, j + 1)), std::uint32_t(sn.at(i, j))};
+    }
+    pair_g.resize(N1 * N1);
+    pair_w.resize(N1 * N1);
+    pair_wd.resize(N1 * N1);
+    for (std::size_t a = 0; a < N1; ++a)
+      for (std::size_t b = 0; b < N1; ++b) {
+        const auto& x = s1.idx[a];
+        const auto& y = s1.idx[b];
+        pair_g[a * N1 + b] = std::uint32_t(sm.at(x[0] + y[0], x[1] + y[1]));
+        pair_w[a * N1 + b] = s1.multinomial[a] * s1.multinomial[b];
+        if (mpz_sizeinbase(pair_w[a * N1 + b].get_mpz_t(), 2) > 53) weights_exact_double = false;
+        pair_wd[a * N1 + b] = pair_w[a * N1 + b].get_d();
+      }
+    scale_m.resize(sm.idx.size());
+    scale_m_i.resize(sm.idx.size());
+    for (std::size_t g = 0; g < sm.idx.size(); ++g) {
+      scale_m[g] = Rational(n * n) / Rational(sm.multinomial[g]);
+      scale_m_i[g] = enclose(scale_m[g]);
+    }
+  }
+};
+
+const Tables& tables(int n) {
+  static std::mutex mu;
+  static std::map<int, std::unique_ptr<Tables>> cache;
+  std::lock_guard<std::mutex> lock(mu);
+  auto& slot = cache[n];
+  if (!slot) slot = std::make_unique<Tables>(n);
+  return *slot;
+}
+
+// --- polynomial coefficients ---------------------------------------------
+
+std::vector<Rational> poly_coefficients(const Tables& T, const Vec2<Rational>* p) {
+  const std::size_t N1 = T.s1.idx.size();
+  std::vector<Vec2<Rational>> du(N1), dv(N1);
+  for (std::size_t a = 0; a < N1; ++a) {
+    du[a] = p[T.up[a][1]] - p[T.up[a][0]];
+    dv[a] = p[T.up[a][2]] - p[T.up[a][0]];
+  }
+  std::vector<Rational> c(T.sm.idx.size());
+  Rational cr;
+  for (std::size_t a = 0; a < N1; ++a)
+    for (std::size_t b = 0; b < N1; ++b) {
+      cr = du[a].x * dv[b].y - du[a].y * dv[b].x;
+      if (sgn(cr) == 0) continue;
+      c[T.pair_g[a * N1 + b]] += cr * Rational(T.pair_w[a * N1 + b]);
+    }
+  for (std::size_t g = 0; g < c.size(); ++g) c[g] *= T.scale_m[g];
+  return c;
+}
+
+/// Interval enclosures of the polynomial coefficients. Returns false when an
+/// input does not fit the filter (non-finite), in which case the caller uses
+/// exact arithmetic. Precondition: rounding mode upward (Protect_FPU_rounding).
+bool poly_coefficients_filtered(const Tables& T, const Vec2<Rational>* p, std::vector<I>& c) {
+  if (!T.weights_exact_double) return false;
+  const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
+  thread_local std::vector<I> px, py, dux, duy, dvx, dvy;
+  px.resize(Nn); py.resize(Nn);
+  for (std::size_t q = 0; q < Nn; ++q) {
+    px[q] = enclose(p[q].x);
+    py[q] = enclose(p[q].y);
+    if (!CGAL::is_finite(px[q]) || !CGAL::is_finite(py[q])) return false;
+  }
+  dux.resize(N1); duy.resize(N1); dvx.resize(N1); dvy.resize(N1);
+  for (std::size_t a = 0; a < N1; ++a) {
+    dux[a] = px[T.up[a][1]] - px[T.up[a][0]];
+    duy[a] = py[T.up[a][1]] - py[T.up[a][0]];
+    dvx[a] = px[T.up[a][2]] - px[T.up[a][0]];
+    dvy[a] = py[T.up[a][2]] - py[T.up[a][0]];
+  }
+  c.assign(T.sm.idx.size(), I(0));
+  for (std::size_t a = 0; a < N1; ++a)
+    for (std::size_t b = 0; b < N1; ++b) {
+      const I cr = dux[a] * dvy[b] - duy[a] * dvx[b];
+      c[T.pair_g[a * N1 + b]] += cr * I(T.pair_wd[a * N1 + b]);
+    }
+  for (std::size_t g = 0; g < c.size(); ++g) c[g] *= T.scale_m_i[g];
+  return true;
+}
+
+// --- rational coefficients (homogeneous, degree 3n-3) --------------------
+
+std::vector<Rational> rational_coefficients(const Tables& T, const Vec2<Rational>* p, const Rational* w) {
+  const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
+  std::vector<std::array<Rational, 3>> h(Nn);
+  for (std::size_t q = 0; q < Nn; ++q) h[q] = {w[q] * p[q].x, w[q] * p[q].y, w[q]};
+  const int n = T.n;
+  std::vector<Rational> c(T.sr.idx.size());
+  Rational det, m01, m02, m12;
+  for (std::size_t a = 0; a < N1; ++a) {
+    const auto& A = h[T.up[a][0]];
+    for (std::size_t b = 0; b < N1; ++b) {
+      const auto& B = h[T.up[b][1]];
+      // 2x2 minors of columns A, B for the expansion along the third column.
+      m01 = A[0] * B[1] - A[1] * B[0];
+      m02 = A[0] * B[2] - A[2] * B[0];
+      m12 = A[1] * B[2] - A[2] * B[1];
+      const mpz_class wab = T.s1.multinomial[a] * T.s1.multinomial[b];
+      for (std::size_t e = 0; e < N1; ++e) {
+        const auto& C = h[T.up[e][2]];
+        det = C[2] * m01 - C[1] * m02 + C[0] * m12;
+        if (sgn(det) == 0) continue;
+        const auto& x = T.s1.idx[a];
+        const auto& y = T.s1.idx[b];
+        const auto& z = T.s1.idx[e];
+        const std::size_t g = T.sr.at(x[0] + y[0] + z[0], x[1] + y[1] + z[1]);
+        c[g] += det * Rational(wab * T.s1.multinomial[e]);
+      }
+    }
+  }
+  for (std::size_t g = 0; g < c.size(); ++g) c[g] *= Rational(n * n) / Rational(T.sr.multinomial[g]);
+  return c;
+}
+
+// --- exact adaptive subdivision -------------------------------------------
+
+struct Leaf {
+  std::vector<Rational> c;
+  Rational min;
+};
+
+struct LeafOrder {
+  bool operator()(const std::shared_ptr<Leaf>& a, const std::shared_ptr<Leaf>& b) const { return a->min > b->min; }
+};
+
+Rational min_of(const std::vector<Rational>& c) { return *std::min_element(c.begin(), c.end()); }
+
+/// Bisects the net over (A, B, C) at P = (B + C) / 2. Children are returned
+/// with P as their first vertex, (P, A, B) and (P, C, A), so that the next
+/// bisection again splits the edge opposite the first (newest) vertex:
+/// newest-vertex bisection keeps the sub-triangles in finitely many shapes.
+/// Child coefficients are blossom values: (P,A,B)[i,j,k] = b^i_{j,k,0} and
+/// (P,C,A)[i,j,k] = b^i_{k,0,j}, where b^r is the r-th de Casteljau level at P.
+void bisect(const std::vector<Rational>& c, int m, std::vector<Rational>& c1, std::vector<Rational>& c2) {
+  // levels[r] has degree m - r.
+  std::vector<std::vector<Rational>> lv(m + 1);
+  lv[0] = c;
+  for (int r = 1; r <= m; ++r) {
+    const int d = m - r;
+    lv[r].resize(triangle_point_count(d));
+    for (int i = d; i >= 0; --i)
+      for (int j = d - i; j >= 0; --j) {
+        Rational& out = lv[r][bernstein_index(d, i, j)];
+        out = lv[r - 1][bernstein_index(d + 1, i, j + 1)] + lv[r - 1][bernstein_index(d + 1, i, j)];
+        mpq_div_2exp(out.get_mpq_t(), out.get_mpq_t(), 1);
+      }
+  }
+  c1.resize(c.size());
+  c2.resize(c.size());
+  for (int i = m; i >= 0; --i)
+    for (int j = m - i; j >= 0; --j) {
+      const int k = m - i - j, d = m - i;  // level i has degree d = j + k
+      c1[bernstein_index(m, i, j)] = lv[i][bernstein_index(d, j, k)];
+      c2[bernstein_index(m, i, j)] = lv[i][bernstein_index(d, k, 0)];
+    }
+}
+
+bool corner_nonpositive(const std::vector<Rational>& c, int m) {
+  return sgn(c[bernstein_index(m, m, 0)]) <= 0 || sgn(c[bernstein_index(m, 0, m)]) <= 0 ||
+         sgn(c[bernstein_index(m, 0, 0)]) <= 0;
+}
+
+}  // namespace
+
+double round_down(const Rational& q) { return enclose(q).inf(); }
+
+ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const JacobianBoundOptions& opt,
+                                     std::size_t* subdivisions_out) {
+  ElementBound r;
+  r.exact = true;
+  auto root = std::make_shared<Leaf>();
+  root->c = std::move(coeffs);
+  root->min = min_of(root->c);
+  if (sgn(root->min) > 0) {
+    r.status = ElementStatus::certified_regular;
+    r.lower_bound = round_down(root->min);
+    return r;
+  }
+  if (corner_nonpositive(root->c, m) || m == 0) {
+    r.status = ElementStatus::certified_irregular;
+    r.lower_bound = round_down(root->min);
+    return r;
+  }
+  // Leaves with a non-positive coefficient, smallest minimum first (refining
+  // where the bound is worst finds a negative corner soonest and raises the bound).
+  std::priority_queue<std::shared_ptr<Leaf>, std::vector<std::shared_ptr<Leaf>>, LeafOrder> open;
+  open.push(root);
+  Rational done_min;  // minimum over leaves already certified positive
+  bool have_done = false;
+  std::size_t splits = 0;
+  while (!open.empty()) {
+    if (splits >= opt.max_subdivisions) break;
+    auto leaf = open.top();
+    open.pop();
+    auto a = std::make_shared<Leaf>(), b = std::make_shared<Leaf>();
+    bisect(leaf->c, m, a->c, b->c);
+    ++splits;
+    for (auto& ch : {a, b}) {
+      ch->min = min_of(ch->c);
+      if (sgn(ch->min) > 0) {
+        if (!have_done || ch->min < done_min) done_min = ch->min;
+        have_done = true;
+      } else if (corner_nonpositive(ch->c, m)) {
+        r.status = ElementStatus::certified_irregular;
+        Rational lb = ch->min;
+        if (!open.empty() && open.top()->min < lb) lb = open.top()->min;
+        if (leaf->min < lb) lb = leaf->min;
+        r.lower_bound = round_down(lb);
+        r.subdivisions = splits;
+        if (subdivisions_out) *subdivisions_out = splits;
+        return r;
+      } else {
+        open.push(ch);
+      }
+    }
+  }
+  r.subdivisions = splits;
+  if (subdivisions_out) *subdivisions_out = splits;
+  if (open.empty()) {
+    r.status = ElementStatus::certified_regular;
+    r.lower_bound = round_down(done_min);
+  } else {
+    r.status = ElementStatus::undecided;
+    Rational lb = open.top()->min;
+    if (have_done && done_min < lb) lb = done_min;
+    r.lower_bound = round_down(lb);
+  }
+  return r;
+}
+
+std::vector<Rational> det_coefficients(const Mesh<Rational>& mesh, std::size_t t) {
+  const Tables& T = tables(mesh.degree);
+  const std::size_t per = mesh.points_per_triangle();
+  const Vec2<Rational>* p = mesh.control_points.data() + t * per;
+  if (mesh.weights.empty()) return poly_coefficients(T, p);
+  return rational_coefficients(T, p, mesh.weights.data() + t * per);
+}
+
+ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const JacobianBoundOptions& opt,
+                            JacobianStats* stats) {
+  const int n = mesh.degree;
+  const bool rational = !mesh.weights.empty();
+  const std::size_t per = mesh.points_per_triangle();
+  if (rational) {
+    // RBG 2022, Def. 2 and Sec. 4: the homogeneous construction needs positive
+    // weights (W > 0 on the triangle, so sign det J = sign E). A weight <= 0 is
+    // rejected outright: the map may have a pole or change orientation.
+    for (std::size_t q = 0; q < per; ++q)
+      if (sgn(mesh.weights[t * per + q]) <= 0) {
+        ElementBound r;
+        r.status = ElementStatus::certified_irregular;
+        r.nonpositive_weight = true;
+        r.exact = true;
+        r.lower_bound = -std::numeric_limits<double>::infinity();
+        return r;
+      }
+  }
+  const Tables& T = tables(n);
+  const Vec2<Rational>* p = mesh.control_points.data() + t * per;
+  if (opt.use_filter && !rational) {
+    if (stats) ++stats->filter_calls;
+    thread_local std::vector<I> c;
+    bool ok;
+    double lb = std::numeric_limits<double>::infinity();
+    bool all_positive = true;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      ok = poly_coefficients_filtered(T, p, c);
+      if (ok)
+        for (const I& x : c) {
+          if (!(x.inf() > 0)) { all_positive = false; break; }
+          lb = std::min(lb, x.inf());
+        }
+    }
+    if (ok && all_positive) {
+      if (stats) ++stats->filter_certified;
+      ElementBound r;
+      r.status = ElementStatus::certified_regular;
+      r.lower_bound = lb;
+      return r;
+    }
+  }
+  if (stats) ++stats->exact_fallbacks;
+  std::size_t subs = 0;
+  ElementBound r = bound_from_coefficients(det_coefficients(mesh, t), det_degree(n, rational), opt, &subs);
+  if (stats) stats->subdivisions += subs;
+  return r;
+}
+
+Rational evaluate_bernstein(const std::vector<Rational>& coeffs, int m, const Rational& la, const Rational& lb,
+                            const Rational& lc) {
+  std::vector<Rational> cur = coeffs, next;
+  for (int d = m; d > 0; --d) {
+    next.assign(triangle_point_count(d - 1), Rational(0));
+    for (int i = d - 1; i >= 0; --i)
+      for (int j = d - 1 - i; j >= 0; --j)
+        next[bernstein_index(d - 1, i, j)] = la * cur[bernstein_index(d, i + 1, j)] +
+                                             lb * cur[bernstein_index(d, i, j + 1)] +
+                                             lc * cur[bernstein_index(d, i, j)];
+    cur.swap(next);
+  }
+  return cur[0];
+}
+
+Rational integral_of_bernstein(const std::vector<Rational>& coeffs, int m) {
+  Rational s;
+  for (const auto& c : coeffs) s += c;
+  return s / Rational((m + 1) * (m + 2));
+}
+
+}  // namespace bguard::verify

@@ -1,0 +1,55 @@
+// The exact verifier (issue 3): runs every check on a bguard mesh against its
+// input curves and returns a report. certified() is true only when every check
+// certified its property; "undecided" anywhere means not certified.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/curve_set.hpp"
+#include "core/mesh.hpp"
+#include "verify/check_result.hpp"
+#include "verify/jacobian_bound.hpp"
+#include "verify/partition.hpp"
+#include "verify/quality.hpp"
+
+namespace bguard::verify {
+
+struct VerifyOptions {
+  JacobianBoundOptions jacobian;
+  bool quality = true;  ///< compute the double-precision quality figures
+};
+
+struct ElementReport {
+  ElementStatus status = ElementStatus::undecided;
+  double lower_bound = 0;  ///< rigorous lower bound of det J (rational: W^3 det J), rounded down
+  std::size_t subdivisions = 0;
+  bool exact = false;      ///< decided by exact arithmetic rather than the interval filter
+  ElementQuality quality;  ///< only when VerifyOptions::quality
+};
+
+struct VerifyReport {
+  std::vector<CheckResult> checks;  ///< regularity, conformance, continuity, partition
+  std::vector<ElementReport> elements;
+  JacobianStats jacobian;
+  PartitionFigures partition;
+  std::size_t regular = 0, irregular = 0, undecided = 0;
+  std::size_t degenerate_in_double = 0;  ///< elements not regular after rounding to doubles
+  double min_lower_bound = 0;
+  double seconds = 0;
+  bool quality_computed = false;
+
+  bool certified() const;
+  const CheckResult* check(const std::string& name) const;
+  /// True iff check `name` recorded a finding with `code`.
+  bool has(const std::string& name, const std::string& code) const;
+  /// Multi-line human-readable summary (one line per check, then figures).
+  std::string summary() const;
+  /// JSON report: per-check results and per-element figures; numbers lossless
+  /// (doubles in round-trip form, exact areas as "p/q" strings).
+  std::string to_json() const;
+};
+
+VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, const VerifyOptions& opt = {});
+
+}  // namespace bguard::verify
