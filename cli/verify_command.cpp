@@ -1,0 +1,92 @@
+// bguard verify MESH.json --curves INPUT.json [--report REPORT.json]
+// Exit codes (core/errors.hpp): 0 certified; 1 invalid or undecided; 2 usage;
+// 3 invalid input file; 5 I/O error.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "core/curve_io.hpp"
+#include "core/errors.hpp"
+#include "core/file_io.hpp"
+#include "core/mesh_io.hpp"
+#include "verify/verify_mesh.hpp"
+
+namespace bguard::cli {
+
+namespace {
+int usage(const char* why) {
+  if (why) std::fprintf(stderr, "bguard verify: %s\n", why);
+  std::fprintf(stderr,
+               "usage: bguard verify MESH.json --curves INPUT.json [--report REPORT.json]\n"
+               "       [--max-subdivisions N] [--no-quality]\n"
+               "exit codes: 0 certified, 1 invalid or undecided, 2 usage, 3 invalid input file, 5 I/O error\n");
+  return kExitUsage;
+}
+}  // namespace
+
+int run_verify(int argc, char** argv) {
+  std::string mesh_path, curves_path, report_path;
+  verify::VerifyOptions opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) return nullptr;
+      (void)name;
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      usage(nullptr);
+      return kExitOk;
+    } else if (a == "--curves") {
+      const char* v = value("--curves");
+      if (!v) return usage("--curves needs a file");
+      curves_path = v;
+    } else if (a == "--report") {
+      const char* v = value("--report");
+      if (!v) return usage("--report needs a file");
+      report_path = v;
+    } else if (a == "--max-subdivisions") {
+      const char* v = value("--max-subdivisions");
+      char* end = nullptr;
+      const unsigned long long k = v ? std::strtoull(v, &end, 10) : 0;
+      if (!v || *end) return usage("--max-subdivisions needs a non-negative integer");
+      opt.jacobian.max_subdivisions = std::size_t(k);
+    } else if (a == "--no-quality") {
+      opt.quality = false;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else if (mesh_path.empty()) {
+      mesh_path = a;
+    } else {
+      return usage(("unexpected argument " + a).c_str());
+    }
+  }
+  if (mesh_path.empty()) return usage("missing MESH.json");
+  if (curves_path.empty()) return usage("missing --curves INPUT.json");
+  Mesh<Rational> mesh;
+  CurveSet curves;
+  try {
+    mesh = read_mesh(mesh_path);
+    curves = read_curves(curves_path);
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "bguard verify: %s\n", e.what());
+    return kExitIo;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "bguard verify: invalid input: %s\n", e.what());
+    return kExitInvalidInput;
+  }
+  const verify::VerifyReport rep = verify::verify_mesh(mesh, curves, opt);
+  std::fprintf(stderr, "bguard verify %s: %s", mesh_path.c_str(), rep.summary().c_str());
+  if (!report_path.empty()) {
+    try {
+      write_file_atomically(report_path, rep.to_json());
+    } catch (const IoError& e) {
+      std::fprintf(stderr, "bguard verify: %s\n", e.what());
+      return kExitIo;
+    }
+  }
+  return rep.certified() ? kExitOk : kExitInvalidMesh;
+}
+
+}  // namespace bguard::cli

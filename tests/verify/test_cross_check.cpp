@@ -1,0 +1,63 @@
+// Issue 3 acceptance: on random regular and irregular elements of degrees 1-8,
+// the exact lower bound never exceeds the densely sampled minimum of det J, and
+// certification agrees with sampling wherever sampling has a clear margin.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_util.hpp"
+
+using namespace bguard;
+using namespace bguard::verify;
+using bguard::verify::test::det_at;
+
+TEST(CrossCheck, RandomElementsDegrees1To8) {
+  std::mt19937 rng(20240601);
+  std::size_t agree_regular = 0, agree_irregular = 0, no_margin = 0;
+  for (int n = 1; n <= 8; ++n) {
+    const int samples = n <= 4 ? 10 : 6;  // grid resolution; det J sampled exactly
+    for (int trial = 0; trial < 24; ++trial) {
+      // Affine positions of the equilateral-ish reference, perturbed: small
+      // perturbations give regular elements, large ones irregular ones.
+      const int amp = trial % 3 == 0 ? 1 : (trial % 3 == 1 ? 4 : 24);
+      std::uniform_int_distribution<int> d(-amp, amp);
+      Mesh<Rational> m;
+      m.degree = n;
+      m.triangles = {{0, 1, 2}};
+      for (int i = n; i >= 0; --i)
+        for (int j = n - i; j >= 0; --j) {
+          const int k = n - i - j;
+          m.control_points.push_back({Rational(2 * j + k, 2 * n) + Rational(d(rng), 16 * n),
+                                      Rational(k, n) + Rational(d(rng), 16 * n)});
+        }
+      const ElementBound b = jacobian_bound(m, 0);
+      Rational smin, smax;
+      bool first = true;
+      for (int i = 0; i <= samples; ++i)
+        for (int j = 0; i + j <= samples; ++j) {
+          const Rational la(i, samples), lb(j, samples), lc = Rational(1) - la - lb;
+          const Rational v = det_at(m, la, lb, lc);
+          if (first || v < smin) smin = v;
+          if (first || v > smax) smax = v;
+          first = false;
+        }
+      // The bound is rigorous: never above any sampled value.
+      ASSERT_LE(Rational(b.lower_bound), smin) << "degree " << n << " trial " << trial;
+      const Rational margin = abs(smax) / 4;
+      if (smin < -margin / 100) {
+        EXPECT_EQ(b.status, ElementStatus::certified_irregular) << "degree " << n << " trial " << trial;
+        ++agree_irregular;
+      } else if (smin > margin) {
+        EXPECT_EQ(b.status, ElementStatus::certified_regular) << "degree " << n << " trial " << trial;
+        ++agree_regular;
+      } else {
+        ++no_margin;
+        EXPECT_NE(b.status == ElementStatus::certified_regular && smin <= 0, true);
+      }
+    }
+  }
+  EXPECT_GT(agree_regular, 40u);
+  EXPECT_GT(agree_irregular, 20u);
+  std::printf("cross-check: %zu regular, %zu irregular agree; %zu without a clear margin\n", agree_regular,
+              agree_irregular, no_margin);
+}
