@@ -681,8 +681,13 @@ Tri pair_test(const Poly<FT>& A, const Poly<FT>& B, int shared_a, int shared_b, 
     // Cone test at the shared point v (hull(A) cap hull(B) = {v}).
     const V<FT> v = shared_a == 0 ? A.front() : A.back();
     std::vector<V<FT>> va, vb;
-    for (const auto& p : A) va.push_back(p - v);
-    for (const auto& p : B) vb.push_back(p - v);
+    // The shared end itself is left out by index: in interval arithmetic
+    // v - v is only [-e, e] when v is not a double.
+    const std::size_t ia = shared_a == 0 ? 0 : A.size() - 1, ib = shared_b == 0 ? 0 : B.size() - 1;
+    for (std::size_t i = 0; i < A.size(); ++i)
+      if (i != ia) va.push_back(A[i] - v);
+    for (std::size_t i = 0; i < B.size(); ++i)
+      if (i != ib) vb.push_back(B[i] - v);
     V<FT> la, ha, lb, hb;
     const Tri sa = sector_of(va, true, &la, &ha);
     const Tri sb = sector_of(vb, true, &lb, &hb);

@@ -324,3 +324,27 @@ TEST(InputChecks, Random10000CurveInstanceIsOk) {
               set.curves.size(), ms, r.stats.pieces, r.stats.candidate_pairs, r.stats.pair_tests,
               r.stats.filter_calls, r.stats.exact_fallbacks);
 }
+
+TEST(InputChecks, ClosedCircleOfRationalArcsIsOk) {
+  // Four exact quarter circles (weights 1, 1/sqrt(2) rounded: still conics)
+  // around a non-double centre (shared vertices are no doubles), plus an S curve.
+  const Q c = q("1/3"), w = q(0.70710678118654757);
+  auto pt = [&](int x, int y) { return Vec2<Q>{c + x, c + y}; };
+  const auto r = check_input_assumptions(make({
+      {{pt(1, 0), pt(1, 1), pt(0, 1)}, {q(1), w, q(1)}},
+      {{pt(0, 1), pt(-1, 1), pt(-1, 0)}, {q(1), w, q(1)}},
+      {{pt(-1, 0), pt(-1, -1), pt(0, -1)}, {q(1), w, q(1)}},
+      {{pt(0, -1), pt(1, -1), pt(1, 0)}, {q(1), w, q(1)}},
+      {{P(3, 0), P(5, 3), P(4, -3), P(6, 0)}},  // x-monotone S curve
+  }));
+  EXPECT_TRUE(r.ok()) << dump(r);
+  EXPECT_EQ(r.stats.pieces, 5u);  // each arc and the S curve (axis (5, -2)) are guardable as a whole
+}
+
+TEST(InputChecks, SymmetricLoopIsCertifiedSelfIntersection) {
+  const auto r = check_input_assumptions(make({{{P(3, 0), P(6, 3), P(2, 3), P(5, 0)}}}));
+  ASSERT_EQ(r.violations.size(), 1u) << dump(r);
+  EXPECT_EQ(r.violations[0].curve_a, 0);
+  EXPECT_EQ(r.violations[0].curve_b, 0);
+  EXPECT_TRUE(r.violations[0].certified);
+}
