@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(bguard VERSION 0.1.0 LANGUAGES CXX)
+# Before any find_package: CGAL's config would otherwise switch BUILD_TESTING off.
+include(CTest)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,8 +40,6 @@ foreach(dir verify datasets_gen harness)
 endforeach()
 add_subdirectory(cli)
 
-option(BUILD_TESTING "Build the tests" ON)
-include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

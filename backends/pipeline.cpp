@@ -109,6 +109,8 @@ class Mesher {
                                    sides_.error);
     res_.domain = sides_.mode;
     mu_ = B::from_rational(opt_.mu);
+    self_check_ = opt_.self_check == SelfCheck::always ||
+                  (opt_.self_check == SelfCheck::automatic && !std::is_same_v<FT, Rational>);
     res_.stats.ms_input_checks = ms_since(t0);
     return true;
   }
@@ -237,11 +239,8 @@ class Mesher {
     reversed_out = u > v;
     auto it = edge_points_.find(key(u, v));
     if (it == edge_points_.end()) {  // an edge between straight triangles: uniform (linear) points
-      const V& a = vertices_[std::min(u, v)];
-      const V& b = vertices_[std::max(u, v)];
-      std::vector<V> pts;
-      for (int t = 0; t <= degree_; ++t) pts.push_back(linear_point<B>(a, b, a, degree_, t, 0));
-      it = edge_points_.emplace(key(u, v), std::move(pts)).first;
+      it = edge_points_.emplace(key(u, v), linear_edge<B>(vertices_[std::min(u, v)], vertices_[std::max(u, v)], degree_))
+               .first;
     }
     return it->second;
   }
@@ -258,7 +257,7 @@ class Mesher {
       V* net = &curved_nets_[g * m];
       const bool ok = gt.side == 0 ? curved_element_net<B>(p.c, p.left, net)
                                    : curved_element_net<B>(reversed(p.c), p.right, net);
-      if (!ok || !satisfies_prop39<B>(net, n))
+      if (!ok || (self_check_ && !satisfies_prop39<B>(net, n)))
         return fail(Step::curved_elements, curve_label(set_, p.curve) + ": guarding triangle on [" +
                                                rational_to_string(p.s0) + ", " + rational_to_string(p.s1) +
                                                "] (" + (gt.side == 0 ? "left" : "right") +
@@ -303,7 +302,7 @@ class Mesher {
         }
       }
       straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], n, net);
-      if (!satisfies_prop39<B>(net, n))
+      if (self_check_ && !satisfies_prop39<B>(net, n))
         return fail(Step::straight_elements, "straight triangle " + std::to_string(s) +
                                                  " violates the Prop. 3.9 premise (numerical degeneracy)");
     }
@@ -358,6 +357,7 @@ class Mesher {
   PipelineResult<FT> res_;
   int degree_ = 1;
   FT mu_{};
+  bool self_check_ = true;
   std::vector<Poly<Rational>> exact_curves_;
   DomainSides sides_;
   std::vector<Piece<B>> pieces_;

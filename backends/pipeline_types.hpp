@@ -10,10 +10,17 @@
 
 namespace bguard {
 
+/// Whether steps (4) and (5) check the Prop. 3.9 premise on every net they
+/// build. automatic: in inexact backends only, where rounding can break it;
+/// the exact backend's nets satisfy it by the proof of Sec. 3.6 (and tests
+/// certify them with the independent verifier).
+enum class SelfCheck { automatic, always, never };
+
 struct PipelineOptions {
   Rational mu = Rational(1, 100);          ///< guard offset parameter (Sec. 3.2; default 1e-2, Sec. 5.6)
   DomainMode domain = DomainMode::auto_detect;  ///< overrides the file's mode unless auto
   bool check_input = true;                 ///< run the exact Sec. 3.1 checks first
+  SelfCheck self_check = SelfCheck::automatic;
   int max_depth = 1100;                    ///< bisections of one input curve (a 1e-300 rad corner needs ~1000)
   std::size_t max_pieces = 4'000'000;      ///< total curve pieces, bounds memory
 };

@@ -4,23 +4,39 @@
 // guarding triangle); with k = n-i-j (paper: i toward b, j toward c):
 //   p_i0 = e_i,   p_ij = (k a + i b + j c) / n  (j > 0).
 // Edge control points of every mesh edge are built once and copied into the
-// elements that share it, so C0 continuity is bit-exact in every backend.
+// elements that share it, so C0 continuity is bit-exact in every backend; the
+// corners are the vertices themselves.
 #pragma once
+
+#include <vector>
 
 #include "backends/backend_concept.hpp"
 #include "core/mesh.hpp"
 
 namespace bguard {
 
-/// The linear (uniform) point (k a + i b + j c) / n, with k = n - i - j.
-/// Evaluated as ((k a + i b) + j c) / n per coordinate, so that on an edge (one
-/// coefficient 0) both elements sharing it compute the same double.
+/// The linear (uniform) point (k a + i b + j c) / n with k = n - i - j,
+/// evaluated as a + (i (b - a) + j (c - a)) / n: a coordinate shared by a, b
+/// and c (an axis-parallel rectangle side) is reproduced exactly in doubles.
 template <Backend B>
 Vec2<typename B::FT> linear_point(const Vec2<typename B::FT>& a, const Vec2<typename B::FT>& b,
                                   const Vec2<typename B::FT>& c, int n, int i, int j) {
   using FT = typename B::FT;
-  const FT k(n - i - j), fi(i), fj(j), fn(n);
-  return {FT((FT(k * a.x + fi * b.x) + fj * c.x) / fn), FT((FT(k * a.y + fi * b.y) + fj * c.y) / fn)};
+  const FT fi(i), fj(j), fn(n);
+  return {FT(a.x + FT(fi * FT(b.x - a.x) + fj * FT(c.x - a.x)) / fn),
+          FT(a.y + FT(fi * FT(b.y - a.y) + fj * FT(c.y - a.y)) / fn)};
+}
+
+/// Uniform control points of the straight edge a -> b (n+1 points); the end
+/// points are a and b themselves, not recomputed.
+template <Backend B>
+std::vector<Vec2<typename B::FT>> linear_edge(const Vec2<typename B::FT>& a, const Vec2<typename B::FT>& b, int n) {
+  std::vector<Vec2<typename B::FT>> pts;
+  pts.reserve(std::size_t(n) + 1);
+  pts.push_back(a);
+  for (int t = 1; t < n; ++t) pts.push_back(linear_point<B>(a, b, a, n, t, 0));
+  pts.push_back(b);
+  return pts;
 }
 
 /// Fills the interior (j > 0, away from edge ab) of a straight element whose

@@ -1,5 +1,6 @@
 // bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]
 //             [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]
+//             [--self-check auto|always|never]
 #include <cstdio>
 #include <chrono>
 #include <cstring>
@@ -21,7 +22,8 @@ int usage_error(const std::string& why) {
   std::fprintf(stderr,
                "bguard mesh: %s\n"
                "usage: bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]\n"
-               "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n",
+               "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n"
+               "                  [--self-check auto|always|never]\n",
                why.c_str());
   return kExitUsage;
 }
@@ -68,7 +70,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
 }  // namespace
 
 int run_mesh(int argc, char** argv) {
-  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto";
+  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto";
   bool check = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -83,6 +85,7 @@ int run_mesh(int argc, char** argv) {
     else if (a == "--domain") { if (!value(domain)) return usage_error("--domain needs auto|closed|bbox"); }
     else if (a == "--stats") { if (!value(stats)) return usage_error("--stats needs a path"); }
     else if (a == "--no-input-check") check = false;
+    else if (a == "--self-check") { if (!value(self_check)) return usage_error("--self-check needs auto|always|never"); }
     else if (a == "-h" || a == "--help") return usage_error("help"), kExitOk;
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     else if (input.empty()) input = a;
@@ -99,6 +102,10 @@ int run_mesh(int argc, char** argv) {
   else if (domain == "bbox") opt.domain = DomainMode::bbox;
   else return usage_error("--domain must be auto, closed or bbox");
   opt.check_input = check;
+  if (self_check == "auto") opt.self_check = SelfCheck::automatic;
+  else if (self_check == "always") opt.self_check = SelfCheck::always;
+  else if (self_check == "never") opt.self_check = SelfCheck::never;
+  else return usage_error("--self-check must be auto, always or never");
   if (backend != "exact" && backend != "float") return usage_error("unknown backend '" + backend + "' (exact, float)");
 
   const auto t0 = std::chrono::steady_clock::now();

@@ -133,7 +133,7 @@ CurveSet parse_curves(const std::string& text, const std::string& source) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError(source, -1, "", std::string("malformed JSON: ") + e.what());
   }
   CurveSet set;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/curve_set.hpp"
@@ -53,5 +54,25 @@ struct Mesh {
     return control_points[t * points_per_triangle() + bernstein_index(degree, i, j)];
   }
 };
+
+/// The exact copy of a mesh (every double is the rational it denotes).
+template <class FT>
+Mesh<Rational> exact_copy(const Mesh<FT>& m) {
+  if constexpr (std::is_same_v<FT, Rational>) {
+    return m;
+  } else {
+    Mesh<Rational> e;
+    e.degree = m.degree;
+    e.domain = m.domain;
+    e.rectangle = {convert<Rational>(m.rectangle[0]), convert<Rational>(m.rectangle[1])};
+    e.triangles = m.triangles;
+    e.curve_edges = m.curve_edges;
+    e.curved = m.curved;
+    for (const auto& v : m.vertices) e.vertices.push_back(convert<Rational>(v));
+    for (const auto& v : m.control_points) e.control_points.push_back(convert<Rational>(v));
+    for (const auto& w : m.weights) e.weights.push_back(number_cast<Rational>(w));
+    return e;
+  }
+}
 
 }  // namespace bguard

@@ -131,7 +131,7 @@ Mesh<Rational> parse_mesh(const std::string& text, const std::string& source) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     r.fail(std::string("malformed JSON: ") + e.what());
   }
   if (!doc.is_object() || doc.value("format", "") != "bguard-mesh") r.fail("not a bguard-mesh document");

@@ -1,0 +1,104 @@
+// The regression fixtures of the core pipeline (BG Figs. 3/18, 15, 16, 17, 19
+// and the authors' input form), run on every backend. Each fixture carries
+// its expected properties in tests/fixtures/expected.json; every output is
+// checked by the independent exact verifier (verify/), the oracle.
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "backends/pipeline.hpp"
+#include "core/curve_io.hpp"
+#include "tests/backends/backend_types.hpp"
+#include "verify/verify_mesh.hpp"
+
+namespace bguard::test {
+namespace {
+
+const std::string kFixtures = std::string(BGUARD_SOURCE_DIR) + "/tests/fixtures/";
+
+nlohmann::json expected_fixtures() {
+  std::ifstream in(kFixtures + "expected.json");
+  return nlohmann::json::parse(in)["fixtures"];
+}
+
+template <class B>
+class FixtureTest : public ::testing::Test {};
+TYPED_TEST_SUITE(FixtureTest, AllBackends, BackendName);
+
+TYPED_TEST(FixtureTest, ExpectedCountsAndCertifiedByTheVerifier) {
+  using B = TypeParam;
+  for (const auto& fx : expected_fixtures()) {
+    SCOPED_TRACE(fx["name"].get<std::string>());
+    const CurveSet set = read_curves(kFixtures + fx["file"].get<std::string>());
+    const auto r = run_pipeline<B>(set, PipelineOptions{});
+    const nlohmann::json& ex = fx[B::name];
+    if (ex["outcome"] == "failure") {
+      // The honest failure row: the step that failed, with a reason.
+      EXPECT_FALSE(r.ok);
+      EXPECT_EQ(int(r.failed_step), ex["failed_step"].get<int>()) << r.reason;
+      EXPECT_FALSE(r.reason.empty());
+      continue;
+    }
+    ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
+    EXPECT_EQ(to_string(r.domain), fx["domain"].get<std::string>());
+    EXPECT_EQ(r.stats.curved_elements, ex["curved"].get<std::size_t>());
+    EXPECT_EQ(r.stats.straight_elements, ex["straight"].get<std::size_t>());
+    EXPECT_EQ(r.stats.bisections_step1, ex["bisections_step1"].get<std::size_t>());
+    EXPECT_EQ(r.stats.bisections_step2, ex["bisections_step2"].get<std::size_t>());
+    // Structural identities of the construction.
+    EXPECT_EQ(r.mesh.triangles.size(), r.stats.curved_elements + r.stats.straight_elements);
+    EXPECT_EQ(r.mesh.curve_edges.size(), r.stats.curved_elements);
+    if (r.domain == DomainMode::bbox) EXPECT_EQ(r.stats.curved_elements, 2 * r.stats.pieces);
+
+    const verify::VerifyReport rep = verify::verify_mesh(exact_copy(r.mesh), set);
+    EXPECT_TRUE(rep.check("regularity")->passed()) << rep.summary();
+    EXPECT_TRUE(rep.check("continuity")->passed()) << rep.summary();
+    EXPECT_EQ(rep.regular, r.mesh.triangles.size());
+    EXPECT_EQ(rep.check("conformance")->passed(), ex["conforming"].get<bool>()) << rep.summary();
+    EXPECT_EQ(rep.certified(), ex["certified"].get<bool>()) << rep.summary();
+    if (!rep.check("conformance")->passed())
+      for (const auto& f : rep.check("conformance")->findings)
+        EXPECT_TRUE(f.code == "edge_not_on_curve" || f.code == "coverage") << f.code << ": " << f.message;
+  }
+}
+
+// Differential test: the float backend runs the same construction as the
+// exact one and differs only by rounding. On every fixture where both succeed
+// they bisect identically, build the same guarding triangles (same corner
+// ids, curves and parameters), and every float control point of a curve edge
+// lies within rounding of the exact one. (Guards may differ by more: for a
+// straight curve x is the midpoint, but the float copy of an elevated line is
+// not exactly straight and x is then an ill-conditioned intersection; and the
+// Delaunay triangulation of slightly different points may flip diagonals.)
+TEST(FixtureDifferential, FloatMatchesExactUpToRounding) {
+  for (const auto& fx : expected_fixtures()) {
+    if (fx["float"]["outcome"] != "success") continue;
+    SCOPED_TRACE(fx["name"].get<std::string>());
+    const CurveSet set = read_curves(kFixtures + fx["file"].get<std::string>());
+    const auto e = run_pipeline<ExactBackend>(set, PipelineOptions{});
+    const auto f = run_pipeline<FloatBackend>(set, PipelineOptions{});
+    ASSERT_TRUE(e.ok && f.ok);
+    ASSERT_EQ(e.stats.pieces, f.stats.pieces);
+    ASSERT_EQ(e.mesh.curve_edges.size(), f.mesh.curve_edges.size());
+    const std::size_t curved = e.stats.curved_elements, per = e.mesh.points_per_triangle();
+    for (std::size_t t = 0; t < curved; ++t) ASSERT_EQ(e.mesh.triangles[t], f.mesh.triangles[t]);
+    for (std::size_t i = 0; i < e.mesh.curve_edges.size(); ++i) {
+      EXPECT_EQ(e.mesh.curve_edges[i].t0, f.mesh.curve_edges[i].t0);
+      EXPECT_EQ(e.mesh.curve_edges[i].t1, f.mesh.curve_edges[i].t1);
+    }
+    double scale = 0, worst = 0;
+    for (const auto& v : e.mesh.vertices) scale = std::max({scale, std::fabs(v.x.get_d()), std::fabs(v.y.get_d())});
+    const int n = e.mesh.degree;
+    for (std::size_t t = 0; t < curved; ++t)
+      for (int k = 0; k <= n; ++k) {
+        const std::size_t i = t * per + bernstein_index(n, n - k, k);
+        const auto& a = e.mesh.control_points[i];
+        const auto& b = f.mesh.control_points[i];
+        worst = std::max({worst, std::fabs(a.x.get_d() - b.x), std::fabs(a.y.get_d() - b.y)});
+      }
+    EXPECT_LE(worst, 1e-9 * scale) << "largest float-exact difference " << worst << " at scale " << scale;
+  }
+}
+
+}  // namespace
+}  // namespace bguard::test

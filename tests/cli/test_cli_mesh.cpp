@@ -1,0 +1,162 @@
+// `bguard mesh` on bad input: a clear message naming the file, the curve and
+// the reason, the documented exit code, no crash and no (partial) output file.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string output;  // stdout + stderr
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string(BGUARD_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+class MeshCli : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("bguard_cli_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  /// Runs `bguard mesh` on `text` with both backends; expects `code`, a message
+  /// containing every string of `needles`, and no output file.
+  void expect_rejected(const std::string& name, const std::string& text, int code,
+                       std::initializer_list<std::string> needles) {
+    const std::string in = write(name, text);
+    for (const char* backend : {"exact", "float"}) {
+      SCOPED_TRACE(std::string(name) + " / " + backend);
+      const fs::path out = dir / (name + "." + backend + ".mesh.json");
+      const CliRun r = run("mesh " + in + " -o " + out.string() + " --backend " + backend);
+      EXPECT_EQ(r.code, code) << r.output;
+      EXPECT_NE(r.output.find(in), std::string::npos) << "message names the file: " << r.output;
+      for (const auto& n : needles) EXPECT_NE(r.output.find(n), std::string::npos) << "expected '" << n << "' in: " << r.output;
+      EXPECT_FALSE(fs::exists(out)) << "no output on failure";
+      for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left a temporary file";
+    }
+  }
+};
+
+constexpr int kInvalidInput = 3, kIo = 5, kUsage = 2;
+
+TEST_F(MeshCli, MalformedJson) { expect_rejected("malformed.json", "[{\"type\": ", kInvalidInput, {"malformed JSON"}); }
+
+TEST_F(MeshCli, EmptyFile) { expect_rejected("empty.json", "  \n", kInvalidInput, {"empty file"}); }
+
+TEST_F(MeshCli, WrongTypes) {
+  expect_rejected("types.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1, "one"]], "curve_id": "c7"}])",
+                  kInvalidInput, {"curve 0 (id \"c7\")", "pole 1.y", "not an exact rational"});
+  expect_rejected("types2.json", R"({"format": "bguard-curves", "version": 1, "curves": [{"poles": {"x": 1}}]})",
+                  kInvalidInput, {"curve 0", "must be an array"});
+}
+
+TEST_F(MeshCli, NanAndInfinity) {
+  expect_rejected("nan.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1, NaN]]}])", kInvalidInput,
+                  {"malformed JSON"});
+  expect_rejected("nanstr.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1, "nan"]]}])", kInvalidInput,
+                  {"curve 0", "not an exact rational"});
+  expect_rejected("inf.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1, 1e999]]}])", kInvalidInput,
+                  {"malformed JSON", "overflow"});
+}
+
+TEST_F(MeshCli, DegreeZero) {
+  expect_rejected("deg0.json", R"([{"type": "BezierCurve", "poles": [[1, 1]], "curve_id": "dot"}])", kInvalidInput,
+                  {"curve 0 (id \"dot\")", "degree 0"});
+}
+
+TEST_F(MeshCli, CoincidentControlPointsMakeTheCurveIrregular) {
+  expect_rejected("coincident.json",
+                  R"([{"type": "BezierCurve", "poles": [[0, 0], [2, 0], [3, 1]]},
+                      {"type": "BezierCurve", "poles": [[5, 5], [5, 5], [6, 7], [8, 5]], "curve_id": "bad"}])",
+                  kInvalidInput, {"curve 1 (id \"bad\")", "irregular"});
+}
+
+TEST_F(MeshCli, IntersectingCurves) {
+  expect_rejected("cross.json",
+                  R"([{"type": "Line", "start": [0, 0], "end": [2, 2], "curve_id": "a"},
+                      {"type": "Line", "start": [0, 2], "end": [2, 0], "curve_id": "b"}])",
+                  kInvalidInput, {"curve 0 (id \"a\")", "curve 1 (id \"b\")", "intersect"});
+}
+
+TEST_F(MeshCli, ZeroAngleCorner) {
+  expect_rejected("zero_angle.json",
+                  R"([{"type": "BezierCurve", "poles": [[0, 0], [1, 0], [2, 1]], "curve_id": "a"},
+                      {"type": "BezierCurve", "poles": [[0, 0], [2, 0], [3, -1]], "curve_id": "b"}])",
+                  kInvalidInput, {"curve 0 (id \"a\")", "curve 1 (id \"b\")", "angle"});
+}
+
+TEST_F(MeshCli, CoordinatesNear1e300) {
+  expect_rejected("huge.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1e300, 1]]}])", kInvalidInput,
+                  {"curve 0", "admissible coordinate range"});
+  expect_rejected("tiny.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1, 1e-300]]}])", kInvalidInput,
+                  {"curve 0", "admissible coordinate range"});
+}
+
+TEST_F(MeshCli, RationalCurvesAreRefusedByThePolynomialBackends) {
+  expect_rejected("rational.json",
+                  R"([{"type": "RationalBezier", "poles": [[0, 0], [1, 1], [2, 0]], "weights": [1, 2, 1], "curve_id": "arc"}])",
+                  kInvalidInput, {"curve 0 (id \"arc\")", "non-unit weights"});
+}
+
+TEST_F(MeshCli, UnreadablePathIsAnIoError) {
+  const CliRun r = run("mesh " + (dir / "missing.json").string() + " -o " + (dir / "out.json").string());
+  EXPECT_EQ(r.code, kIo) << r.output;
+  EXPECT_NE(r.output.find("missing.json"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+TEST_F(MeshCli, UnwritableOutputIsAnIoErrorWithNoPartialFile) {
+  const std::string in = write("ok.json", R"([{"type": "Line", "start": [0, 0], "end": [1, 1]}])");
+  const CliRun r = run("mesh " + in + " -o /nonexistent/dir/out.json");
+  EXPECT_EQ(r.code, kIo) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/dir/out.json"), std::string::npos);
+}
+
+TEST_F(MeshCli, UsageErrors) {
+  EXPECT_EQ(run("mesh").code, kUsage);
+  EXPECT_EQ(run("mesh x.json").code, kUsage);  // no -o
+  EXPECT_EQ(run("mesh x.json -o y.json --backend quantum").code, kUsage);
+  EXPECT_EQ(run("mesh x.json -o y.json --mu -1").code, kUsage);
+  EXPECT_EQ(run("frobnicate").code, kUsage);
+}
+
+TEST_F(MeshCli, SuccessWritesMeshAndStats) {
+  const std::string in = write("ok.json", R"([{"type": "BezierCurve", "poles": [[0, 0], [1, 2], [3, -1], [4, 1]]}])");
+  for (const char* backend : {"exact", "float"}) {
+    const fs::path out = dir / (std::string(backend) + ".json"), stats = dir / (std::string(backend) + ".stats.json");
+    const CliRun r = run("mesh " + in + " -o " + out.string() + " --backend " + backend + " --stats " + stats.string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+    std::ifstream s(stats);
+    const std::string text((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\"outcome\": \"success\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"curved_elements\": 2"), std::string::npos) << text;
+    // The mesh certifies.
+    const CliRun v = run("verify " + out.string() + " --curves " + in);
+    EXPECT_EQ(v.code, 0) << v.output;
+  }
+}
+
+}  // namespace
