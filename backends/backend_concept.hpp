@@ -11,6 +11,7 @@
 //   static Rational to_rational(const FT&)     exact value of an FT
 //   static bool is_finite(const FT&)
 //   static FT norm(const Vec2<FT>&)            the norm of Sec. 3.7 (1-norm: rational)
+//   static FT between(const FT& a, const FT& b)   some number strictly inside (a, b), a < b
 //   static std::pair<double,double> to_interval(const FT&)   an enclosing double interval
 // and exact predicates (sign of the exact value for the FT inputs, never of a
 // rounded one), each counted in predicate_stats():
@@ -37,6 +38,7 @@ concept Backend = requires(const typename B::FT& a, const Vec2<typename B::FT>& 
   { B::to_rational(a) } -> std::same_as<Rational>;
   { B::is_finite(a) } -> std::same_as<bool>;
   { B::norm(u) } -> std::same_as<typename B::FT>;
+  { B::between(a, a) } -> std::same_as<typename B::FT>;
   { B::to_interval(a) } -> std::same_as<std::pair<double, double>>;
   { B::sign_cross(u, u) } -> std::same_as<int>;
   { B::sign_dot(u, u) } -> std::same_as<int>;

@@ -48,13 +48,13 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
   const V e_po = o - p0, e_pn = o - pn;
   V r = pn;
   if (auto x = intersect_lines<B>(c[n - 1], g.axis.s_plus, pn, e_pn)) r = *x;
-  // L: n.y = level, halfway between o and the highest of the polygon and r.
+  // L: n.y = level, strictly between the highest of the polygon and r, and o.
   FT low = dot(nn, r);
   for (const V& p : c) {
     const FT h = dot(nn, p);
     if (B::compare(h, low) > 0) low = h;
   }
-  const FT level = (dot(nn, o) + low) / FT(2);
+  const FT level = B::between(low, dot(nn, o));
   const FT den0 = dot(nn, e_po), den1 = dot(nn, e_pn);
   if (B::compare(den0, FT(0)) == 0 || B::compare(den1, FT(0)) == 0) return false;
   std::vector<V> q(n), h(n);

@@ -22,6 +22,12 @@ struct ExactBackend {
   /// An enclosing interval [lo, hi] in doubles (for bounding boxes and filters).
   static std::pair<double, double> to_interval(const FT& v);
 
+  /// A number strictly between a < b, chosen to be short: the simplest
+  /// rational in (a, b) (any separating choice is valid where the paper
+  /// leaves it free, e.g. the line L of Sec. 3.3.1); small numbers keep the
+  /// later constructions cheap.
+  static FT between(const FT& a, const FT& b) { return simplest_between(a, b); }
+
   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
   static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);

@@ -24,6 +24,10 @@ struct FloatBackend {
   static FT norm(const Vec2<FT>& v) { return std::fabs(v.x) + std::fabs(v.y); }
   static std::pair<double, double> to_interval(const FT& v) { return {v, v}; }
 
+  /// A number strictly between a < b (the midpoint; may round onto an end
+  /// in degenerate cases, which the self-check then reports).
+  static FT between(const FT& a, const FT& b) { return 0.5 * a + 0.5 * b; }
+
   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
   static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);

@@ -316,7 +316,7 @@ class Mesher {
     mesh.degree = degree_;
     mesh.domain = sides_.mode;
     if (sides_.mode == DomainMode::bbox) mesh.rectangle = rect_;
-    mesh.vertices = vertices_;
+    mesh.vertices = std::move(vertices_);
     const std::size_t m = triangle_point_count(degree_);
     mesh.triangles.reserve(guards_.size() + straight_.size());
     mesh.control_points.reserve((guards_.size() + straight_.size()) * m);
@@ -325,8 +325,9 @@ class Mesher {
       const Piece<B>& p = pieces_[gt.piece];
       mesh.triangles.push_back({std::int64_t(gt.a), std::int64_t(gt.b), std::int64_t(gt.o)});
       mesh.curved.push_back(1);
-      mesh.control_points.insert(mesh.control_points.end(), curved_nets_.begin() + std::ptrdiff_t(g * m),
-                                 curved_nets_.begin() + std::ptrdiff_t((g + 1) * m));
+      mesh.control_points.insert(mesh.control_points.end(),
+                                 std::make_move_iterator(curved_nets_.begin() + std::ptrdiff_t(g * m)),
+                                 std::make_move_iterator(curved_nets_.begin() + std::ptrdiff_t((g + 1) * m)));
       CurveEdge ce;
       ce.triangle = std::int64_t(g);
       ce.edge = 0;
@@ -339,10 +340,11 @@ class Mesher {
       const auto& f = straight_[s];
       mesh.triangles.push_back({std::int64_t(f[0]), std::int64_t(f[1]), std::int64_t(f[2])});
       mesh.curved.push_back(0);
-      mesh.control_points.insert(mesh.control_points.end(), straight_nets_.begin() + std::ptrdiff_t(s * m),
-                                 straight_nets_.begin() + std::ptrdiff_t((s + 1) * m));
+      mesh.control_points.insert(mesh.control_points.end(),
+                                 std::make_move_iterator(straight_nets_.begin() + std::ptrdiff_t(s * m)),
+                                 std::make_move_iterator(straight_nets_.begin() + std::ptrdiff_t((s + 1) * m)));
     }
-    res_.stats.vertices = vertices_.size();
+    res_.stats.vertices = mesh.vertices.size();
   }
 
   struct GuardTri {

@@ -47,6 +47,50 @@ constexpr double kTwoProductBound = (3.0 + 16.0 * kU) * kU;
 
 }  // namespace
 
+// Exact signs of small polynomial expressions in doubles without GMP, by
+// error-free transformations (Dekker/Knuth TwoSum, FMA TwoProduct) and a
+// non-overlapping expansion (Shewchuk's Grow-Expansion): the sign of the
+// expansion is the sign of its most significant non-zero term. Valid while no
+// product overflows or underflows; callers check magnitudes first and use GMP
+// outside that range.
+struct Expansion {
+  double h[40];
+  int m = 0;
+  void add(double b) {  // Grow-Expansion: h + b, exactly
+    double q = b;
+    int k = 0;
+    for (int i = 0; i < m; ++i) {
+      const double s = q + h[i];
+      const double bv = s - q;
+      const double err = (q - (s - bv)) + (h[i] - bv);
+      if (err != 0) h[k++] = err;
+      q = s;
+    }
+    h[k++] = q;
+    m = k;
+  }
+  void add_product(double a, double b) {  // a*b = p + e exactly (FMA)
+    const double p = a * b;
+    add(std::fma(a, b, -p));
+    add(p);
+  }
+  int sign() const {
+    for (int i = m - 1; i >= 0; --i)
+      if (h[i] != 0) return h[i] > 0 ? 1 : -1;
+    return 0;
+  }
+};
+
+/// Inputs whose products are safe for the expansion path: no overflow, no
+/// gradual underflow of any partial product or rounding error term.
+bool expansion_safe(std::initializer_list<double> v) {
+  for (double x : v) {
+    const double a = std::fabs(x);
+    if (!(a < 1e150) || (a != 0 && a < 1e-140)) return false;
+  }
+  return true;
+}
+
 // --- exact backend ---------------------------------------------------------
 
 std::pair<double, double> ExactBackend::to_interval(const FT& v) { return CGAL::to_interval(v); }
@@ -101,6 +145,12 @@ int FloatBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
     if (-det > bound) return -1;
   }
   ++st.exact_fallbacks;
+  if (expansion_safe({u.x, u.y, v.x, v.y})) {
+    Expansion e;
+    e.add_product(u.x, v.y);
+    e.add_product(-u.y, v.x);
+    return e.sign();
+  }
   return sign_of(Rational(exact(u.x) * exact(v.y) - exact(u.y) * exact(v.x)));
 }
 
@@ -115,6 +165,12 @@ int FloatBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
     if (-dot > bound) return -1;
   }
   ++st.exact_fallbacks;
+  if (expansion_safe({u.x, u.y, v.x, v.y})) {
+    Expansion e;
+    e.add_product(u.x, v.x);
+    e.add_product(u.y, v.y);
+    return e.sign();
+  }
   return sign_of(Rational(exact(u.x) * exact(v.x) + exact(u.y) * exact(v.y)));
 }
 
@@ -129,6 +185,17 @@ int FloatBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<F
     if (-det > bound) return -1;
   }
   ++st.exact_fallbacks;
+  if (expansion_safe({p.x, p.y, q.x, q.y, r.x, r.y})) {
+    // (q - p) x (r - p) = qx ry - qx py - px ry - qy rx + qy px + py rx (the px py terms cancel).
+    Expansion e;
+    e.add_product(q.x, r.y);
+    e.add_product(-q.x, p.y);
+    e.add_product(-p.x, r.y);
+    e.add_product(-q.y, r.x);
+    e.add_product(q.y, p.x);
+    e.add_product(p.y, r.x);
+    return e.sign();
+  }
   const Rational px = exact(p.x), py = exact(p.y);
   return sign_of(Rational((exact(q.x) - px) * (exact(r.y) - py) - (exact(q.y) - py) * (exact(r.x) - px)));
 }

@@ -8,6 +8,7 @@
 // corners are the vertices themselves.
 #pragma once
 
+#include <type_traits>
 #include <vector>
 
 #include "backends/backend_concept.hpp"
@@ -34,7 +35,12 @@ std::vector<Vec2<typename B::FT>> linear_edge(const Vec2<typename B::FT>& a, con
   std::vector<Vec2<typename B::FT>> pts;
   pts.reserve(std::size_t(n) + 1);
   pts.push_back(a);
-  for (int t = 1; t < n; ++t) pts.push_back(linear_point<B>(a, b, a, n, t, 0));
+  if constexpr (std::is_same_v<typename B::FT, double>) {
+    for (int t = 1; t < n; ++t) pts.push_back(linear_point<B>(a, b, a, n, t, 0));
+  } else {
+    const Vec2<typename B::FT> step = (b - a) / typename B::FT(n);
+    for (int t = 1; t < n; ++t) pts.push_back(pts.back() + step);
+  }
   pts.push_back(b);
   return pts;
 }
@@ -45,9 +51,23 @@ std::vector<Vec2<typename B::FT>> linear_edge(const Vec2<typename B::FT>& a, con
 template <Backend B>
 void straight_element_interior(const Vec2<typename B::FT>& a, const Vec2<typename B::FT>& b,
                                const Vec2<typename B::FT>& c, int n, Vec2<typename B::FT>* net) {
-  for (int i = 1; i < n; ++i)            // paper i toward b
-    for (int j = 1; i + j < n; ++j)      // paper j toward c, k = n-i-j > 0
-      net[bernstein_index(n, n - i - j, i)] = linear_point<B>(a, b, c, n, i, j);
+  using FT = typename B::FT;
+  if (n < 3) return;  // no interior points
+  if constexpr (std::is_same_v<FT, double>) {
+    for (int i = 1; i < n; ++i)        // paper i toward b
+      for (int j = 1; i + j < n; ++j)  // paper j toward c, k = n-i-j > 0
+        net[bernstein_index(n, n - i - j, i)] = linear_point<B>(a, b, c, n, i, j);
+  } else {
+    // Exact: the same points, from the two steps (b-a)/n and (c-a)/n.
+    const Vec2<FT> u = (b - a) / FT(n), v = (c - a) / FT(n);
+    for (int i = 1; i < n; ++i) {
+      Vec2<FT> row = a + FT(i) * u;
+      for (int j = 1; i + j < n; ++j) {
+        row += v;
+        net[bernstein_index(n, n - i - j, i)] = row;
+      }
+    }
+  }
 }
 
 }  // namespace bguard

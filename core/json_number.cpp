@@ -1,6 +1,7 @@
 #include "core/json_number.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace bguard {
 
@@ -27,6 +28,26 @@ std::optional<Rational> json_to_rational(const nlohmann::json& v, std::string* w
   return std::nullopt;
 }
 
+namespace {
+/// Appends "p/q" (or "p") straight from GMP into `out`, without temporaries.
+void append_rational_text(std::string& out, const Rational& q) {
+  mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  const bool integer = mpz_cmp_ui(den, 1) == 0;
+  const std::size_t need = mpz_sizeinbase(num, 10) + (integer ? 0 : mpz_sizeinbase(den, 10)) + 3;
+  const std::size_t old = out.size();
+  out.resize(old + need);
+  char* p = out.data() + old;
+  mpz_get_str(p, 10, num);
+  p += std::strlen(p);
+  if (!integer) {
+    *p++ = '/';
+    mpz_get_str(p, 10, den);
+    p += std::strlen(p);
+  }
+  out.resize(std::size_t(p - out.data()));
+}
+}  // namespace
+
 void append_number(std::string& out, const Rational& q, bool as_double) {
   double d;
   if (as_double && exact_double(q, &d)) {
@@ -34,7 +55,7 @@ void append_number(std::string& out, const Rational& q, bool as_double) {
     return;
   }
   out += '"';
-  out += rational_to_string(q);
+  append_rational_text(out, q);
   out += '"';
 }
 

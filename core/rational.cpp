@@ -102,3 +102,24 @@ std::optional<Rational> parse_decimal(std::string_view text) {
   return negative ? Rational(-q) : q;
 }
 }  // namespace bguard
+
+namespace bguard {
+Rational simplest_between(const Rational& lo, const Rational& hi) {
+  if (lo < 0 && hi > 0) return Rational(0);
+  if (hi <= 0) return Rational(-simplest_between(Rational(-hi), Rational(-lo)));
+  // 0 <= lo < hi.
+  mpz_class fl;
+  mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
+  const Rational next(fl + 1);
+  if (next < hi) return next;  // an integer strictly inside
+  // lo, hi in [fl, fl + 1]: x = fl + 1/y with y strictly between 1/(hi - fl) and 1/(lo - fl).
+  const Rational a = lo - Rational(fl), b = hi - Rational(fl);
+  if (a == 0) {  // y > 1/b: the smallest integer above 1/b
+    const Rational inv = 1 / b;
+    mpz_class y;
+    mpz_fdiv_q(y.get_mpz_t(), inv.get_num_mpz_t(), inv.get_den_mpz_t());
+    return Rational(fl) + Rational(1) / Rational(y + 1);
+  }
+  return Rational(fl) + 1 / simplest_between(Rational(1 / b), Rational(1 / a));
+}
+}  // namespace bguard

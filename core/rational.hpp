@@ -45,3 +45,10 @@ namespace bguard {
 /// rational "p/q" into its exact value (0.01 is 1/100, not the double 0.01).
 std::optional<Rational> parse_decimal(std::string_view text);
 }  // namespace bguard
+
+namespace bguard {
+/// The rational with the smallest denominator (then smallest |numerator|)
+/// strictly between lo and hi (Stern-Brocot / continued fractions).
+/// Precondition: lo < hi.
+Rational simplest_between(const Rational& lo, const Rational& hi);
+}  // namespace bguard
