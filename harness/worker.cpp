@@ -1,0 +1,235 @@
+#include "harness/worker.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <thread>
+#include <vector>
+
+#include "backends/pipeline.hpp"
+#include "core/curve_io.hpp"
+#include "core/errors.hpp"
+#include "core/file_io.hpp"
+#include "core/mesh_io.hpp"
+#include "verify/verify_mesh.hpp"
+
+namespace bguard::harness {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// JSON-safe double: NaN/inf become null (JSON has neither).
+nlohmann::ordered_json num(double v) {
+  if (std::isfinite(v)) return v;
+  return nullptr;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t i = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(i), v.end());
+  return v[i];
+}
+
+nlohmann::ordered_json summary(const std::vector<double>& v) {
+  nlohmann::ordered_json s;
+  if (v.empty()) return s;
+  double sum = 0;
+  for (double x : v) sum += x;
+  s["min"] = num(*std::min_element(v.begin(), v.end()));
+  s["p01"] = num(quantile(v, 0.01));
+  s["median"] = num(quantile(v, 0.5));
+  s["mean"] = num(sum / double(v.size()));
+  s["p99"] = num(quantile(v, 0.99));
+  s["max"] = num(*std::max_element(v.begin(), v.end()));
+  return s;
+}
+
+std::string step_key(Step s) { return step_name(s); }
+
+nlohmann::ordered_json base_row(const std::string& dataset, const std::string& instance, const std::string& file,
+                                const std::string& backend, const std::string& mu) {
+  nlohmann::ordered_json r;
+  r["format"] = "bguard-run";
+  r["version"] = 1;
+  r["key"] = row_key(dataset, instance, backend, mu);
+  r["dataset"] = dataset;
+  r["instance"] = instance;
+  r["file"] = file;
+  r["backend"] = backend;
+  r["mu"] = mu;
+  return r;
+}
+
+template <class FT>
+void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet& set, const PipelineResult<FT>& res,
+          double ms_read, Clock::time_point t_start) {
+  const auto& s = res.stats;
+  row["outcome"] = res.ok ? "success" : "failure";
+  if (res.ok) row["failure"] = nullptr;
+  else
+    row["failure"] = {{"kind", res.failed_step == Step::input ? "input" : "step"},
+                      {"step", step_key(res.failed_step)},
+                      {"step_number", int(res.failed_step)},
+                      {"reason", res.reason}};
+  row["domain"] = to_string(res.domain);
+  row["ms"] = {{"read", ms_read},       {"input_checks", s.ms_input_checks}, {"step1", s.ms_step1},
+               {"step2", s.ms_step2},   {"step3", s.ms_step3},               {"step4", s.ms_step4},
+               {"step5", s.ms_step5},   {"pipeline", s.ms_total},            {"verify", 0.0},
+               {"write", 0.0},          {"total", 0.0}};
+  row["counts"] = {{"input_curves", set.curves.size()},
+                   {"degree", res.ok ? res.mesh.degree : 0},
+                   {"bisections_step1", s.bisections_step1},
+                   {"bisections_step2", s.bisections_step2},
+                   {"pieces_after_step1", s.pieces_after_step1},
+                   {"pieces", s.pieces},
+                   {"max_depth", s.max_depth},
+                   {"envelope_tests", s.envelope_tests},
+                   {"curved_elements", s.curved_elements},
+                   {"straight_elements", s.straight_elements},
+                   {"elements", s.curved_elements + s.straight_elements},
+                   {"split_triangles", s.split_triangles},
+                   {"vertices", s.vertices}};
+  row["predicates"] = {{"invocations", s.predicates.invocations}, {"exact_fallbacks", s.predicates.exact_fallbacks}};
+  nlohmann::ordered_json v;
+  if (!res.ok) {
+    v["verdict"] = "not_run";
+    row["verify"] = v;
+    row["ms"]["total"] = ms_since(t_start);
+    return;
+  }
+  const auto tv = Clock::now();
+  const Mesh<Rational> exact = exact_copy(res.mesh);
+  const verify::VerifyReport rep = verify::verify_mesh(exact, set);
+  row["ms"]["verify"] = ms_since(tv);
+  v["verdict"] = rep.certified() ? "certified" : "not_certified";
+  if (!rep.certified()) {
+    std::string why;
+    for (const auto& c : rep.checks)
+      if (!c.passed()) why += (why.empty() ? "" : "; ") + c.name;
+    if (rep.irregular + rep.undecided) why += (why.empty() ? "" : "; ") + std::string("det J");
+    v["not_certified"] = why;
+  }
+  v["min_det_lower_bound"] = num(rep.min_lower_bound);
+  v["regular"] = rep.regular;
+  v["irregular"] = rep.irregular;
+  v["undecided"] = rep.undecided;
+  v["degenerate_in_double"] = rep.degenerate_in_double;
+  std::vector<double> sj, ec;
+  sj.reserve(rep.elements.size());
+  std::size_t ec_inf = 0, nonpos = 0, below = 0;
+  std::vector<std::size_t> hist(std::size_t(-kHistLo * kHistPerDecade), 0);
+  for (const auto& e : rep.elements) {
+    const double q = e.quality.min_scaled_jacobian;
+    sj.push_back(q);
+    if (std::isfinite(e.quality.max_conformal_distortion)) ec.push_back(e.quality.max_conformal_distortion);
+    else ++ec_inf;
+    if (!(q > 0)) { ++nonpos; continue; }
+    const double l = std::log10(std::min(q, 1.0));
+    const int bin = int(std::floor((l - kHistLo) * kHistPerDecade));
+    if (bin < 0) ++below;
+    else ++hist[std::size_t(std::min<int>(bin, int(hist.size()) - 1))];
+  }
+  v["scaled_jacobian"] = summary(sj);
+  v["e_conf"] = summary(ec);
+  v["e_conf"]["infinite"] = ec_inf;
+  v["sj_log_hist"] = {{"lo", kHistLo}, {"per_decade", kHistPerDecade}, {"counts", hist},
+                      {"nonpositive", nonpos}, {"below", below}};
+  row["verify"] = v;
+  if (!req.mesh_out.empty()) {
+    const auto tw = Clock::now();
+    try {
+      const std::string meta = "{\"backend\": \"" + req.backend + "\", \"mu\": \"" + req.mu + "\", \"input\": " +
+                               nlohmann::json(req.file).dump() + "}";
+      write_file_atomically(req.mesh_out, mesh_to_json(res.mesh, meta));
+      nlohmann::json qj;
+      qj["format"] = "bguard-quality";
+      qj["min_scaled_jacobian"] = nlohmann::json::array();
+      for (double q : sj) qj["min_scaled_jacobian"].push_back(std::isfinite(q) ? nlohmann::json(q) : nlohmann::json());
+      write_file_atomically(req.mesh_out + ".quality.json", qj.dump() + "\n");
+      row["mesh_file"] = req.mesh_out;
+    } catch (const IoError& e) {
+      row["mesh_error"] = e.what();
+    }
+    row["ms"]["write"] = ms_since(tw);
+  }
+  row["ms"]["total"] = ms_since(t_start);
+}
+
+}  // namespace
+
+std::string row_key(const std::string& dataset, const std::string& instance, const std::string& backend,
+                    const std::string& mu) {
+  return dataset + "/" + instance + "|" + backend + "|" + mu;
+}
+
+nlohmann::ordered_json failure_row(const std::string& dataset, const std::string& instance, const std::string& file,
+                                   const std::string& backend, const std::string& mu, const std::string& kind,
+                                   const std::string& reason) {
+  auto r = base_row(dataset, instance, file, backend, mu);
+  r["outcome"] = "failure";
+  r["failure"] = {{"kind", kind}, {"step", nullptr}, {"step_number", nullptr}, {"reason", reason}};
+  r["verify"] = {{"verdict", "not_run"}};
+  return r;
+}
+
+void maybe_inject_fault(const std::string& instance) {
+  const char* on = std::getenv("BGUARD_TEST_FAULT_INJECTION");
+  if (!on || std::strcmp(on, "1") != 0) return;
+  if (instance.rfind("fault_segv", 0) == 0) std::raise(SIGSEGV);
+  if (instance.rfind("fault_abort", 0) == 0) std::abort();
+  if (instance.rfind("fault_hang", 0) == 0)
+    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+  if (instance.rfind("fault_oom", 0) == 0) {
+    // Touch every page so that the limit is hit for real, not just reserved.
+    std::vector<std::vector<char>> hog;
+    for (;;) hog.emplace_back(std::size_t(64) << 20, char(1));
+  }
+}
+
+nlohmann::ordered_json run_one(const WorkerRequest& req) {
+  const auto t_start = Clock::now();
+  maybe_inject_fault(req.instance);
+  auto row = base_row(req.dataset, req.instance, req.file, req.backend, req.mu);
+  const auto mu = parse_decimal(req.mu);
+  if (!mu || *mu <= 0) {
+    auto f = failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "usage", "mu must be a positive number");
+    return f;
+  }
+  if (req.backend != "exact" && req.backend != "float")
+    return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "usage", "unknown backend");
+  CurveSet set;
+  try {
+    set = read_curves(req.file);
+  } catch (const IoError& e) {
+    return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "io", e.what());
+  } catch (const InputError& e) {
+    auto f = failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "input", e.what());
+    f["failure"]["step"] = step_name(Step::input);
+    f["failure"]["step_number"] = 0;
+    return f;
+  }
+  const double ms_read = ms_since(t_start);
+  PipelineOptions opt;
+  opt.mu = *mu;
+  try {
+    if (req.backend == "exact") fill(row, req, set, run_pipeline<ExactBackend>(set, opt), ms_read, t_start);
+    else fill(row, req, set, run_pipeline<FloatBackend>(set, opt), ms_read, t_start);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "internal", e.what());
+  }
+  return row;
+}
+
+}  // namespace bguard::harness

@@ -1,0 +1,48 @@
+// One run, in the worker process: read the instance, mesh it with one backend
+// and mu (backends/pipeline.hpp), verify the output exactly (verify/), and
+// describe it as one bguard-run v1 row (harness/README.md).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace bguard::harness {
+
+struct WorkerRequest {
+  std::string dataset, instance, file, backend, mu;
+  std::string mesh_out;  ///< if set and meshing succeeds: write the mesh here and per-element quality to mesh_out + ".quality.json"
+};
+
+/// Exit code of a worker that ran out of memory (std::bad_alloc under the
+/// driver's RLIMIT_AS); the driver turns it into an "oom" failure row.
+inline constexpr int kWorkerOutOfMemory = 86;
+
+/// Test-only fault injection. Honoured only when the environment variable
+/// BGUARD_TEST_FAULT_INJECTION=1 is set AND the instance name starts with
+/// "fault_segv" (raise SIGSEGV), "fault_hang" (sleep forever), "fault_oom"
+/// (allocate until the memory limit) or "fault_abort" (std::abort). The fault
+/// tests in tests/harness use it; a normal run never sets the variable.
+void maybe_inject_fault(const std::string& instance);
+
+/// The row of one run. Never throws for bad data: unreadable or invalid input,
+/// failed steps, failed verification and internal errors are failure rows.
+/// std::bad_alloc propagates (the caller exits with kWorkerOutOfMemory).
+nlohmann::ordered_json run_one(const WorkerRequest& req);
+
+/// Row key, as Task::key(): "DATASET/INSTANCE|BACKEND|MU".
+std::string row_key(const std::string& dataset, const std::string& instance, const std::string& backend,
+                    const std::string& mu);
+
+/// A failure row for a run whose worker produced no row (crash, timeout, oom).
+nlohmann::ordered_json failure_row(const std::string& dataset, const std::string& instance, const std::string& file,
+                                   const std::string& backend, const std::string& mu, const std::string& kind,
+                                   const std::string& reason);
+
+/// Fig. 21's logarithmic histogram layout: bins of log10(scaled Jacobian) from
+/// kHistLo to 0, kHistPerDecade bins per decade; values <= 0 and below 10^kHistLo
+/// are counted separately.
+inline constexpr int kHistLo = -16;
+inline constexpr int kHistPerDecade = 4;
+
+}  // namespace bguard::harness
