@@ -1,0 +1,143 @@
+// bguard gen DATASET --out DIR [--count K] [--seed S] [--degree n] [--curves N]
+//                    [--rational] [--size W] [--jobs J] [--quiet]
+// bguard gen --list
+// bguard gen --stats DIR
+// Exit codes (core/errors.hpp): 0 ok; 2 usage; 3 invalid manifest/instance
+// (--stats); 5 I/O error; 6 internal error (a generator's budget ran out).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "core/errors.hpp"
+#include "core/rational.hpp"
+#include "datasets_gen/datasets.hpp"
+
+namespace bguard::cli {
+
+namespace {
+int usage(const char* why) {
+  if (why) std::fprintf(stderr, "bguard gen: %s\n", why);
+  std::fprintf(stderr,
+               "usage: bguard gen DATASET --out DIR [--count K] [--seed S] [--degree n] [--curves N]\n"
+               "                  [--rational] [--size W] [--jobs J] [--quiet]\n"
+               "       bguard gen --list\n"
+               "       bguard gen --stats DIR\n"
+               "defaults: --count 1000 (random), 100 (sweeps; 10 for sweep-10000), --seed 1, --degree 3,\n"
+               "          --size 1, --jobs 2; named figures take no --count/--degree/--curves/--rational\n"
+               "exit codes: 0 ok, 2 usage, 3 invalid dataset files (--stats), 5 I/O error, 6 internal error\n");
+  return kExitUsage;
+}
+
+bool parse_u64(const char* s, unsigned long long* out) {
+  if (!s || !*s || *s == '-') return false;
+  char* end = nullptr;
+  errno = 0;
+  *out = std::strtoull(s, &end, 10);
+  return !*end && errno == 0;
+}
+}  // namespace
+
+int run_gen(int argc, char** argv) {
+  gen::GenParams p;
+  std::string out, stats_dir;
+  bool list = false, quiet = false, have_count = false;
+  unsigned long long jobs = 2;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    unsigned long long v = 0;
+    if (a == "-h" || a == "--help") {
+      usage(nullptr);
+      return kExitOk;
+    } else if (a == "--list") {
+      list = true;
+    } else if (a == "--stats") {
+      const char* s = value();
+      if (!s) return usage("--stats needs a directory");
+      stats_dir = s;
+    } else if (a == "--out" || a == "-o") {
+      const char* s = value();
+      if (!s) return usage("--out needs a directory");
+      out = s;
+    } else if (a == "--count") {
+      if (!parse_u64(value(), &v) || v == 0) return usage("--count needs a positive integer");
+      p.count = std::size_t(v);
+      have_count = true;
+    } else if (a == "--seed") {
+      if (!parse_u64(value(), &v)) return usage("--seed needs a non-negative integer");
+      p.seed = v;
+    } else if (a == "--degree") {
+      if (!parse_u64(value(), &v) || v == 0 || v > 20) return usage("--degree needs an integer in 1..20");
+      p.degree = int(v);
+    } else if (a == "--curves") {
+      if (!parse_u64(value(), &v) || v == 0) return usage("--curves needs a positive integer");
+      p.curves = std::size_t(v);
+    } else if (a == "--rational") {
+      p.rational = true;
+    } else if (a == "--size") {
+      const char* s = value();
+      const auto q = s ? parse_decimal(s) : std::nullopt;
+      if (!q || *q <= 0) return usage("--size needs a positive number (decimal or p/q)");
+      p.size = *q;
+    } else if (a == "--jobs") {
+      if (!parse_u64(value(), &v) || v == 0 || v > 64) return usage("--jobs needs an integer in 1..64");
+      jobs = v;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else if (p.dataset.empty()) {
+      p.dataset = a;
+    } else {
+      return usage(("unexpected argument " + a).c_str());
+    }
+  }
+  (void)have_count;
+  if (list) {
+    std::printf("%-16s %-18s %s\n", "name", "from", "description");
+    for (const auto& d : gen::all_datasets()) std::printf("%-16s %-18s %s\n", d.name.c_str(), d.paper.c_str(), d.description.c_str());
+    return kExitOk;
+  }
+  if (!stats_dir.empty()) {
+    try {
+      std::fputs(gen::dataset_stats(stats_dir).c_str(), stdout);
+    } catch (const IoError& e) {
+      std::fprintf(stderr, "bguard gen: %s\n", e.what());
+      return kExitIo;
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "bguard gen: invalid dataset file: %s\n", e.what());
+      return kExitInvalidInput;
+    }
+    return kExitOk;
+  }
+  if (p.dataset.empty()) return usage("missing DATASET (bguard gen --list names them)");
+  if (out.empty()) return usage("missing --out DIR");
+  const std::string err = gen::validate(p);
+  if (!err.empty()) return usage(err.c_str());
+  try {
+    auto progress = [&](const std::string& ds, std::size_t n, std::size_t k) {
+      if (!quiet && (n == k || n % 100 == 0)) std::fprintf(stderr, "\rbguard gen %s: %zu / %zu", ds.c_str(), n, k);
+      if (!quiet && n == k) std::fputc('\n', stderr);
+    };
+    const gen::WriteSummary s = gen::write_dataset(p, out, int(jobs), progress);
+    std::fprintf(stderr, "bguard gen %s: %zu instances, %zu curves, all proven (BG Sec. 3.1); %zu rejected candidates; %.1f s -> %s\n",
+                 p.dataset.c_str(), s.instances, s.curves, s.rejections, s.seconds, out.c_str());
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "bguard gen: %s\n", e.what());
+    return kExitIo;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "bguard gen: %s\n", e.what());
+    return kExitIo;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bguard gen: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+  return kExitOk;
+}
+
+}  // namespace bguard::cli
