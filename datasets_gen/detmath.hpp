@@ -27,14 +27,18 @@ inline void det_sincos(double x, double* s, double* c) {
   const double r = (x - kf * kHalfPiHi) - kf * kHalfPiLo;
   const double r2 = r * r;
   // Horner with fixed coefficients 1/k!.
-  double ps = 1.0 / 6227020800.0;  // 1/13!
+  double ps = 1.0 / 355687428096000.0;  // 1/17!
+  ps = 1.0 / 1307674368000.0 - r2 * ps;  // 1/15!
+  ps = 1.0 / 6227020800.0 - r2 * ps;     // 1/13!
   ps = 1.0 / 39916800.0 - r2 * ps;
   ps = 1.0 / 362880.0 - r2 * ps;
   ps = 1.0 / 5040.0 - r2 * ps;
   ps = 1.0 / 120.0 - r2 * ps;
   ps = 1.0 / 6.0 - r2 * ps;
   const double sr = r - r * r2 * ps;
-  double pc = 1.0 / 87178291200.0;  // 1/14!
+  double pc = 1.0 / 6402373705728000.0;  // 1/18!
+  pc = 1.0 / 20922789888000.0 - r2 * pc;  // 1/16!
+  pc = 1.0 / 87178291200.0 - r2 * pc;     // 1/14!
   pc = 1.0 / 479001600.0 - r2 * pc;
   pc = 1.0 / 3628800.0 - r2 * pc;
   pc = 1.0 / 40320.0 - r2 * pc;

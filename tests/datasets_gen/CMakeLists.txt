@@ -1,0 +1,5 @@
+add_executable(test_datasets_gen test_determinism.cpp test_proofs.cpp test_cli_gen.cpp)
+target_link_libraries(test_datasets_gen PRIVATE bguard_datasets GTest::gtest_main)
+target_compile_definitions(test_datasets_gen PRIVATE BGUARD_BINARY="$<TARGET_FILE:bguard>")
+add_dependencies(test_datasets_gen bguard)
+gtest_discover_tests(test_datasets_gen DISCOVERY_TIMEOUT 60)
