@@ -4,8 +4,8 @@
 // vectors s_i, i.e. iff all s_i lie in an open half-plane. We find the two
 // extreme control vectors of that cone exactly: s^- (the most clockwise) and
 // s^+ (the most counter-clockwise). They are the "steepest" vectors relative
-// to any axis d inside the cone, and Sec. 3.2 advises the bisector
-// d = s^+/|s^+| + s^-/|s^-| (here with the 1-norm, Sec. 3.7).
+// to any axis d inside the cone; Sec. 3.2 advises the bisector direction
+// (see curve_axis() for its 1-norm form, Sec. 3.7).
 #pragma once
 
 #include <iterator>
@@ -22,8 +22,8 @@ struct CurveAxis {
   using V = Vec2<typename B::FT>;
   V s_minus;   ///< clockwise-most control vector
   V s_plus;    ///< counter-clockwise-most control vector
-  V d;         ///< axis: s^+/|s^+| + s^-/|s^-|
-  V n;         ///< normal: perp(d)/|d|, counter-clockwise of d
+  V d;         ///< axis, unit in the 1-norm, d.s_i > 0 for all control vectors
+  V n;         ///< unit normal counter-clockwise of d, inside the cone of s^+ and -s^-
 };
 
 /// The extreme vectors (cw-most a, ccw-most b) of vectors v[0..m), m >= 1,
@@ -59,11 +59,32 @@ std::optional<CurveAxis<B>> curve_axis(const Poly<typename B::FT>& c) {
   const Poly<typename B::FT> s = control_vectors(c);
   const auto cone = vector_cone<B>(s.begin(), s.end());
   if (!cone) return std::nullopt;
+  using FT = typename B::FT;
   CurveAxis<B> ax;
   ax.s_minus = cone->first;
   ax.s_plus = cone->second;
-  ax.d = ax.s_plus / B::norm(ax.s_plus) + ax.s_minus / B::norm(ax.s_minus);
-  ax.n = perp(ax.d) / B::norm(ax.d);
+  // The normal n must lie (i) inside the cone V spanned by s^+ and -s^-
+  // (Sec. 3.3.1: "Note that V_i contains n"), and (ii) have n.s^+ > 0 and
+  // n.s^- < 0, so that the guard x + delta n lies above the whole control
+  // polygon in direction n (Sec. 3.3.1 needs a line L separating them).
+  // With the 2-norm bisector of s^+ and s^- both always hold. With the
+  // 1-norm of Sec. 3.7 the paper's d = s^+/|s^+| + s^-/|s^-| keeps (ii) but
+  // can violate (i) when the cone angle alpha exceeds 90 degrees, and the
+  // 1-norm bisector of V keeps (i) but can violate (ii) when alpha is below 90
+  // degrees (both found by randomised testing). The set satisfying (ii) is
+  // the cone from perp(s^-) to perp(s^+) of angle alpha; it contains V when
+  // alpha > 90 and lies inside V otherwise. So: alpha <= 90 (s^+.s^- >= 0):
+  // the paper's d and n = perp(d); alpha > 90: n = the 1-norm bisector of V
+  // and d its clockwise perpendicular. Either d satisfies d.s_i > 0 for all i
+  // (Def. 3.4), and in the 2-norm both are the paper's bisector.
+  if (B::sign_dot(ax.s_plus, ax.s_minus) >= 0) {
+    ax.d = ax.s_plus / B::norm(ax.s_plus) + ax.s_minus / B::norm(ax.s_minus);
+    ax.n = perp(ax.d) / B::norm(ax.d);
+  } else {
+    const Vec2<FT> m = ax.s_plus / B::norm(ax.s_plus) - ax.s_minus / B::norm(ax.s_minus);
+    ax.n = m / B::norm(m);
+    ax.d = Vec2<FT>(ax.n.y, FT(-ax.n.x));
+  }
   return ax;
 }
 

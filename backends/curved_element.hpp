@@ -54,7 +54,9 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
     const FT h = dot(nn, p);
     if (B::compare(h, low) > 0) low = h;
   }
-  const FT level = B::between(low, dot(nn, o));
+  const FT high = dot(nn, o);
+  if (B::compare(low, high) >= 0) return false;  // o not above polygon and r: rounding only
+  const FT level = B::between(low, high);
   const FT den0 = dot(nn, e_po), den1 = dot(nn, e_pn);
   if (B::compare(den0, FT(0)) == 0 || B::compare(den1, FT(0)) == 0) return false;
   std::vector<V> q(n), h(n);
