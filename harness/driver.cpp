@@ -349,6 +349,7 @@ int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) 
       if (r.err_fd >= 0) ::close(r.err_fd);
     }
     progress(true);
+    finish_context(opt.out, std::chrono::duration<double>(Clock::now() - t0).count(), done_now, false);
     if (tty && opt.progress) std::fprintf(stderr, "\n");
     if (rc == kExitOk) {
       std::fprintf(stderr, "bguard bench run: interrupted; rerun the same command to resume\n");
@@ -357,6 +358,7 @@ int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) 
     return rc;
   }
   progress(true);
+  finish_context(opt.out, std::chrono::duration<double>(Clock::now() - t0).count(), done_now, rc == kExitOk);
   if (tty && opt.progress) std::fprintf(stderr, "\n");
   if (opt.progress)
     std::fprintf(stderr, "bguard bench run: %zu runs, %zu failures, wall %.1f s -> %s\n", total, failures,

@@ -91,4 +91,21 @@ void write_context(const std::string& dir, const nlohmann::ordered_json& ctx, co
   write_file_atomically(path, doc.dump(1) + "\n");
 }
 
+void finish_context(const std::string& dir, double wall_s, std::size_t rows_written, bool completed) {
+  const std::string path = (fs::path(dir) / kContextFile).string();
+  try {
+    auto doc = nlohmann::ordered_json::parse(read_file(path));
+    if (!doc.contains("sessions") || doc["sessions"].empty()) return;
+    auto& s = doc["sessions"].back();
+    s["wall_s"] = wall_s;
+    s["rows_written"] = rows_written;
+    s["completed"] = completed;
+    write_file_atomically(path, doc.dump(1) + "\n");
+  } catch (const std::exception&) {
+    // The header is informative; the rows are what counts.
+  }
+}
+
+std::string source_dir() { return BGUARD_SOURCE_DIR; }
+
 }  // namespace bguard::harness

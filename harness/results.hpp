@@ -49,4 +49,11 @@ nlohmann::ordered_json make_context(int argc, char** argv);
 /// every invocation that contributed rows stays on record. Atomic (temp + rename).
 void write_context(const std::string& dir, const nlohmann::ordered_json& ctx, const nlohmann::json& options);
 
+/// Records the end of the last session in dir/context.json: its wall time in
+/// seconds, the rows it wrote and whether it ran to completion.
+void finish_context(const std::string& dir, double wall_s, std::size_t rows_written, bool completed);
+
+/// The source tree this binary was built from (reports/ lives there).
+std::string source_dir();
+
 }  // namespace bguard::harness
