@@ -1,38 +1,41 @@
 #!/usr/bin/env bash
-# The built-in default job: mesh the BG figure fixtures with both backends,
-# certify every mesh with the exact verifier, and draw them.
+# bguard's main job on its built-in default (issue 5, item 5): generate a small
+# ABCD sample (BG Sec. 5.2, 10 instances per dataset) plus the BG figure
+# instances, mesh every instance with both backends (mu = 1e-2) in isolated
+# workers, certify every output with the exact verifier, run the kernel
+# micro-benchmarks briefly, and write the report (Markdown + self-contained HTML).
+# A few minutes at most on a 2-core machine. Prints where the HTML is.
 # Usage: scripts/main_job.sh [OUT_DIR]   (after scripts/setup.sh)
-set -uo pipefail
+# Environment: BGUARD_BIN (default build/bin/bguard), BGUARD_MAIN_COUNT (default 10).
+set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-out/main}"
+bin="${BGUARD_BIN:-build/bin/bguard}"
+count="${BGUARD_MAIN_COUNT:-10}"
+jobs="$(nproc)"
 mkdir -p "$out"
-bin=build/bin/bguard
-status=0
-printf '%-16s %-6s %-8s %9s %9s %10s  %s\n' fixture backend outcome curved straight ms verifier > "$out/summary.txt"
-for f in authors_scurve authors_blob decic fig3_quadratic fig3_cubic network17 spiral corner1e30; do
-  for b in exact float; do
-    in="tests/fixtures/$f.json"
-    mesh="$out/$f.$b.mesh.json"
-    "$bin" mesh "$in" -o "$mesh" --backend "$b" --stats "$out/$f.$b.stats.json" >/dev/null 2>"$out/$f.$b.log"
-    verdict="-"
-    if [ -f "$mesh" ]; then
-      if "$bin" verify "$mesh" --curves "$in" --report "$out/$f.$b.verify.json" >/dev/null 2>>"$out/$f.$b.log"; then
-        verdict="certified"
-      else
-        verdict="not certified: $(grep -E 'failed|undecided' "$out/$f.$b.log" | grep -v '^bguard' | head -n 3 | sed 's/^ *//' | tr '\n' ';')"
-      fi
-      python3 reports/plot_mesh.py "$mesh" --curves "$in" -o "$out/$f.$b.png" >/dev/null 2>&1 || true
-    fi
-    python3 - "$out/$f.$b.stats.json" "$f" "$b" "$verdict" >> "$out/summary.txt" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1])); c = s["counts"]
-print(f"{sys.argv[2]:<16} {sys.argv[3]:<6} {s['outcome']:<8} {c['curved_elements']:>9} {c['straight_elements']:>9} "
-      f"{s['ms']['pipeline']:>10.1f}  {sys.argv[4] if s['outcome'] == 'success' else s.get('failed_step', '') + ': ' + s.get('reason', '')}")
-PY
+rm -rf "$out/data" "$out/results" "$out/report"
+datasets=()
+if "$bin" gen --list >/dev/null 2>&1; then
+  "$bin" gen ABCD --count "$count" --seed 1 --out "$out/data/abcd" >/dev/null
+  "$bin" gen bg-figures --out "$out/data/figures" >/dev/null
+  for d in A B C D; do datasets+=("$out/data/abcd/$d"); done
+  for d in "$out"/data/figures/*/; do datasets+=("${d%/}"); done
+else
+  # Without `bguard gen` in this build: the BG figure fixtures as one dataset.
+  echo "bguard main job: 'bguard gen' not available; using tests/fixtures instead of an ABCD sample" >&2
+  mkdir -p "$out/data/fixtures"
+  for f in authors_scurve authors_blob decic fig3_quadratic fig3_cubic network17 spiral corner1e30; do
+    cp "tests/fixtures/$f.json" "$out/data/fixtures/"
   done
-done
-cat "$out/summary.txt"
-echo
-echo "bguard main job: meshes, stats, verifier reports and pictures are in $(cd "$out" && pwd)/"
-echo "summary: $(cd "$out" && pwd)/summary.txt"
-exit $status
+  datasets+=("$out/data/fixtures")
+fi
+"$bin" bench run --datasets "${datasets[@]}" --backends exact,float --mu 1e-2 --jobs "$jobs" \
+  --timeout 300 --memory 4G --save-meshes 1 --out "$out/results"
+kernels="$(dirname "$bin")/bench_kernels"
+if [ -x "$kernels" ]; then
+  "$kernels" --benchmark_min_time=0.02 --benchmark_out="$out/results/kernels.json" \
+    --benchmark_out_format=json >/dev/null 2>&1 || echo "bguard main job: kernel benchmarks failed (report continues)" >&2
+fi
+"$bin" report "$out/results" --out "$out/report" --title "bguard main job (ABCD sample, both backends)"
+echo "bguard main job: results in $(cd "$out/results" && pwd)/, report: $(cd "$out/report" && pwd)/report.html"
