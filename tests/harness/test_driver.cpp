@@ -141,23 +141,21 @@ TEST_F(BenchCli, FaultInjectionNeedsTheTestVariable) {
 }
 
 TEST_F(BenchCli, SigkillMidRunThenResumeGivesTheSameRows) {
-  // A hanging instance (timeout 1.5 s) keeps the run busy, so the kill surely
-  // lands while workers are in flight.
+  // 6 instances x 2 backends x 3 mu = 36 runs; the driver is killed once 4
+  // rows are on disk (checked below to be mid-run). Generous timeout: under
+  // load a slow run must not turn into a timeout row in one run only.
   const fs::path ds = root / "killme";
   fs::copy(dataset, ds);
-  fs::copy_file(dataset / "authors_scurve.json", ds / "fault_hang.json");
   const std::string args = "bench run --datasets " + ds.string() + " --out " + (root / "killed").string() +
-                           " --backends exact,float --mu 1e-1,1e-2 --jobs 2 --timeout 1.5 --no-progress";
-  const std::string env = "BGUARD_TEST_FAULT_INJECTION=1";
+                           " --backends exact,float --mu 1e-1,1e-2,1e-3 --jobs 2 --timeout 120 --no-progress";
+  const std::string env = "";
   const CliRun full = bguard("bench run --datasets " + ds.string() + " --out " + (root / "unkilled").string() +
-                              " --backends exact,float --mu 1e-1,1e-2 --jobs 2 --timeout 1.5 --no-progress",
-                          env);
+                                 " --backends exact,float --mu 1e-1,1e-2,1e-3 --jobs 2 --timeout 120 --no-progress");
   ASSERT_EQ(full.code, 0) << full.output;
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::setenv("BGUARD_TEST_FAULT_INJECTION", "1", 1);
     std::vector<std::string> a{BGUARD_BINARY, "bench", "run", "--datasets", ds.string(), "--out", (root / "killed").string(),
-                               "--backends", "exact,float", "--mu", "1e-1,1e-2", "--jobs", "2", "--timeout", "1.5",
+                               "--backends", "exact,float", "--mu", "1e-1,1e-2,1e-3", "--jobs", "2", "--timeout", "120",
                                "--no-progress"};
     std::vector<char*> argv;
     for (auto& s : a) argv.push_back(s.data());
@@ -169,13 +167,13 @@ TEST_F(BenchCli, SigkillMidRunThenResumeGivesTheSameRows) {
   const auto runs = (root / "killed" / "runs.jsonl").string();
   for (int i = 0; i < 200; ++i) {
     if (bguard::harness::read_rows(runs).size() >= 4) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ::kill(pid, SIGKILL);
   int st = 0;
   ::waitpid(pid, &st, 0);
   const std::size_t before = bguard::harness::read_rows(runs).size();
-  EXPECT_LT(before, 4u * 6 + 4) << "killed before the end";
+  EXPECT_LT(before, 36u) << "killed before the end";
   const CliRun resumed = bguard(args, env);
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   std::ifstream in(root / "killed" / "context.json");
