@@ -68,4 +68,17 @@ bool envelopes_conflict(const Envelope<typename B::FT>& p, const Envelope<typena
          detail::ray_in_cone<B>(q1, p1, p2) || detail::ray_in_cone<B>(q2, p1, p2);
 }
 
+/// An envelope's vertices as enclosing double intervals (from B::to_interval),
+/// computed once per piece: the floating-point filter of the envelope test.
+struct EnvelopeIntervals {
+  std::array<std::array<double, 4>, 4> v;  ///< per vertex: x_lo, x_hi, y_lo, y_hi
+};
+
+/// Filter stage of the envelope test (geogram style, on the whole predicate):
+/// true only if interval arithmetic *proves* that some edge of one envelope
+/// has the other strictly on its outer side, i.e. the envelopes are disjoint.
+/// False means "not proven" and the exact test must decide. Never proves
+/// anything for envelopes that share a vertex (their orientation there is 0).
+bool certainly_separated(const EnvelopeIntervals& p, const EnvelopeIntervals& q);
+
 }  // namespace bguard

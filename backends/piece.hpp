@@ -29,6 +29,7 @@ struct Piece {
   SideGuard<B> left, right;  ///< left guard o_l; right guard o_r = construction on the reversed curve
   FT height{};               ///< envelope height |n.(o_l - o_r)|
   Envelope<FT> envelope{};   ///< [p_0, o_r, p_n, o_l], one-sided: the unguarded corner is x of that side
+  EnvelopeIntervals envelope_iv{};  ///< the envelope in enclosing double intervals (filter)
   Box2 box{};
 };
 
@@ -40,11 +41,18 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
   using FT = typename B::FT;
   const auto ax = curve_axis<B>(p.c);
   if (!ax) return false;
+  // The reversed curve's control vectors are the negated ones in reverse
+  // order; a half-turn keeps their angular order, so its extreme vectors are
+  // -s^- (clockwise-most) and -s^+, and its axis and normal are -d and -n
+  // (curve_axis() commutes with negation).
   const Poly<FT> rc = reversed(p.c);
-  const auto rax = curve_axis<B>(rc);
-  if (!rax) return false;
+  CurveAxis<B> rax;
+  rax.s_minus = -ax->s_minus;
+  rax.s_plus = -ax->s_plus;
+  rax.d = -ax->d;
+  rax.n = -ax->n;
   p.left = left_guard<B>(p.c, *ax, mu, p.w_hat);
-  p.right = left_guard<B>(rc, *rax, mu, p.w_hat);
+  p.right = left_guard<B>(rc, rax, mu, p.w_hat);
   p.height = envelope_height<B>(p.left, p.right);
   // One-sided envelope (closed mode, Sec. 3.4 Remark "closed domain"): the
   // unguarded side keeps the parallelogram corner x, which still encloses
@@ -53,9 +61,11 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
   const Vec2<FT>& orr = p.guard_right ? p.right.o : p.right.x;
   p.envelope = {p.c.front(), orr, p.c.back(), ol};
   double b[4] = {1e308, 1e308, -1e308, -1e308};
-  for (const auto& v : p.envelope) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& v = p.envelope[k];
     if (!B::is_finite(v.x) || !B::is_finite(v.y)) return false;
     const auto ix = B::to_interval(v.x), iy = B::to_interval(v.y);
+    p.envelope_iv.v[k] = {ix.first, ix.second, iy.first, iy.second};
     b[0] = std::min(b[0], ix.first);
     b[1] = std::min(b[1], iy.first);
     b[2] = std::max(b[2], ix.second);

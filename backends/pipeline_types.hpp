@@ -35,7 +35,7 @@ struct PipelineStats {
   std::size_t input_curves = 0;
   std::size_t bisections_step1 = 0, bisections_step2 = 0;
   std::size_t pieces_after_step1 = 0, pieces = 0;
-  std::size_t envelope_tests = 0;
+  std::size_t envelope_tests = 0, envelope_exact_tests = 0;  ///< candidate pairs; those the interval filter left to the exact test
   std::size_t curved_elements = 0, straight_elements = 0, split_triangles = 0;
   std::size_t vertices = 0;
   int max_depth = 0;

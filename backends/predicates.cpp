@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "backends/envelope_intersection.hpp"
 #include "backends/exact_backend.hpp"
 #include "backends/float_backend.hpp"
 #include "backends/predicate_stats.hpp"
@@ -198,6 +199,29 @@ int FloatBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<F
   }
   const Rational px = exact(p.x), py = exact(p.y);
   return sign_of(Rational((exact(q.x) - px) * (exact(r.y) - py) - (exact(q.y) - py) * (exact(r.x) - px)));
+}
+
+// --- envelope filter -------------------------------------------------------
+
+namespace {
+bool all_strictly_right(const std::array<double, 4>& a, const std::array<double, 4>& b, const EnvelopeIntervals& q) {
+  const I ax(a[0], a[1]), ay(a[2], a[3]), ex = I(b[0], b[1]) - ax, ey = I(b[2], b[3]) - ay;
+  for (const auto& v : q.v) {
+    const I o = ex * (I(v[2], v[3]) - ay) - ey * (I(v[0], v[1]) - ax);
+    if (!(o.sup() < 0)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool certainly_separated(const EnvelopeIntervals& p, const EnvelopeIntervals& q) {
+  CGAL::Protect_FPU_rounding<true> guard;
+  for (const auto* e : {&p, &q}) {
+    const EnvelopeIntervals& other = e == &p ? q : p;
+    for (std::size_t i = 0; i < 4; ++i)
+      if (all_strictly_right(e->v[i], e->v[(i + 1) % 4], other)) return true;
+  }
+  return false;
 }
 
 static_assert(Backend<ExactBackend>);

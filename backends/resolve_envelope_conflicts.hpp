@@ -80,6 +80,8 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const type
       const std::size_t j = h.second;
       if (j == i || !alive[j]) continue;
       ++stats.envelope_tests;
+      if (certainly_separated(pieces[i].envelope_iv, pieces[j].envelope_iv)) continue;
+      ++stats.envelope_exact_tests;
       if (!envelopes_conflict<B>(pieces[i].envelope, pieces[j].envelope)) continue;
       // Bisect the one with the larger envelope height; on a tie, the piece under test.
       const bool bisect_j = B::compare(pieces[j].height, pieces[i].height) > 0;

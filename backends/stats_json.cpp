@@ -30,6 +30,7 @@ std::string mesh_stats_json(bool ok, Step failed_step, const std::string& reason
                  {"pieces", s.pieces},
                  {"max_depth", s.max_depth},
                  {"envelope_tests", s.envelope_tests},
+                 {"envelope_exact_tests", s.envelope_exact_tests},
                  {"curved_elements", s.curved_elements},
                  {"straight_elements", s.straight_elements},
                  {"split_triangles", s.split_triangles},

@@ -1,5 +1,6 @@
 #include "core/json_number.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -59,6 +60,10 @@ void append_number(std::string& out, const Rational& q, bool as_double) {
   out += '"';
 }
 
-void append_number(std::string& out, double v) { out += double_to_string(v); }
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
 
 }  // namespace bguard

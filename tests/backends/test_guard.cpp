@@ -90,3 +90,22 @@ TYPED_TEST(GuardTest, GuardOffsetShrinksQuadraticallyUnderBisection) {
 
 }  // namespace
 }  // namespace bguard::test
+
+namespace bguard::test {
+namespace {
+TYPED_TEST(GuardTest, ReversedAxisIsTheNegatedAxis) {
+  using B = TypeParam;
+  // make_guarded derives the right side's axis by negation; it must equal
+  // curve_axis() of the reversed curve, for narrow and for wide cones.
+  for (const auto& c : {poly<B>({{0, 0}, {1, 2}, {3, -1}, {4, 1}}), poly<B>({{0, 0}, {1, 3}, {0, 3}}),
+                        poly<B>({{0, 0}, {4, 1}, {1, 0}}), poly<B>({{0, 0}, {1, 0}, {2, 0}})}) {
+    const auto ax = curve_axis<B>(c), rax = curve_axis<B>(reversed(c));
+    ASSERT_TRUE(ax && rax);
+    EXPECT_EQ(rax->s_minus, -ax->s_minus);
+    EXPECT_EQ(rax->s_plus, -ax->s_plus);
+    EXPECT_EQ(rax->d, -ax->d);
+    EXPECT_EQ(rax->n, -ax->n);
+  }
+}
+}  // namespace
+}  // namespace bguard::test
