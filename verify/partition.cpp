@@ -308,9 +308,20 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
   if (!rational && r.status == CheckStatus::passed && !loop_area.empty()) {
     Rational domain;
     for (std::size_t a = 0; a < loop_area.size(); ++a) { const Rational m = abs(loop_area[a]); if (loop_depth[a] % 2 == 0) domain += m; else domain -= m; }
-    Rational sum;
+    // Balanced (pairwise) summation: adding thousands of fractions one by one
+    // grows one huge common denominator step by step (quadratic cost); a
+    // pairwise tree keeps the operands of each addition of similar size.
+    std::vector<Rational> terms;
+    terms.reserve(3 * mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      for (int e = 0; e < 3; ++e) sum += integral_x_dy(edge_poly(t, e));
+      for (int e = 0; e < 3; ++e) terms.push_back(integral_x_dy(edge_poly(t, e)));
+    while (terms.size() > 1) {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i + 1 < terms.size(); i += 2) terms[k++] = terms[i] + terms[i + 1];
+      if (terms.size() % 2) terms[k++] = terms.back();
+      terms.resize(k);
+    }
+    const Rational sum = terms.empty() ? Rational(0) : terms.front();
     fig.element_area_sum = sum;
     fig.domain_area = domain;
     fig.area_available = true;
