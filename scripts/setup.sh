@@ -24,7 +24,7 @@ fi
 
 # Python side (reports/): pandas + matplotlib from PyPI.
 if [ -f reports/requirements.txt ]; then
-  if ! python3 -c 'import pandas, matplotlib' 2>/dev/null; then
+  if ! python3 -c 'import pandas, matplotlib, numpy, pytest' 2>/dev/null; then
     echo "[setup] installing Python packages from reports/requirements.txt"
     python3 -m pip install -q -r reports/requirements.txt || \
       python3 -m pip install -q --break-system-packages -r reports/requirements.txt
