@@ -3,11 +3,20 @@
 // The harness writes one such record per run as a JSON line.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 #include "backends/pipeline_types.hpp"
 
 namespace bguard {
+
+/// The "ms" object: per-phase milliseconds (read and write as measured by the caller).
+nlohmann::ordered_json stats_ms_json(const PipelineStats& s, double ms_read, double ms_write);
+/// The "counts" object: bisections, pieces, elements, envelope tests, ...
+nlohmann::ordered_json stats_counts_json(const PipelineStats& s);
+/// The "predicates" object: filtered predicate invocations and exact fallbacks.
+nlohmann::ordered_json stats_predicates_json(const PipelineStats& s);
 
 std::string mesh_stats_json(bool ok, Step failed_step, const std::string& reason, DomainMode domain,
                             const PipelineStats& s, const std::string& backend, const std::string& mu,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "backends/pipeline.hpp"
+#include "backends/stats_json.hpp"
 #include "core/curve_io.hpp"
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
@@ -82,24 +83,15 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
                       {"step_number", int(res.failed_step)},
                       {"reason", res.reason}};
   row["domain"] = to_string(res.domain);
-  row["ms"] = {{"read", ms_read},       {"input_checks", s.ms_input_checks}, {"step1", s.ms_step1},
-               {"step2", s.ms_step2},   {"step3", s.ms_step3},               {"step4", s.ms_step4},
-               {"step5", s.ms_step5},   {"pipeline", s.ms_total},            {"verify", 0.0},
-               {"write", 0.0},          {"total", 0.0}};
-  row["counts"] = {{"input_curves", set.curves.size()},
-                   {"degree", res.ok ? res.mesh.degree : 0},
-                   {"bisections_step1", s.bisections_step1},
-                   {"bisections_step2", s.bisections_step2},
-                   {"pieces_after_step1", s.pieces_after_step1},
-                   {"pieces", s.pieces},
-                   {"max_depth", s.max_depth},
-                   {"envelope_tests", s.envelope_tests},
-                   {"curved_elements", s.curved_elements},
-                   {"straight_elements", s.straight_elements},
-                   {"elements", s.curved_elements + s.straight_elements},
-                   {"split_triangles", s.split_triangles},
-                   {"vertices", s.vertices}};
-  row["predicates"] = {{"invocations", s.predicates.invocations}, {"exact_fallbacks", s.predicates.exact_fallbacks}};
+  // The same figures as `bguard mesh --stats` (backends/stats_json.hpp), plus
+  // the harness's own: mesh degree, verify and total milliseconds.
+  row["ms"] = stats_ms_json(s, ms_read, 0.0);
+  row["ms"]["verify"] = 0.0;
+  row["ms"]["total"] = 0.0;
+  row["counts"] = stats_counts_json(s);
+  row["counts"]["input_curves"] = set.curves.size();
+  row["counts"]["degree"] = res.ok ? res.mesh.degree : 0;
+  row["predicates"] = stats_predicates_json(s);
   nlohmann::ordered_json v;
   if (!res.ok) {
     v["verdict"] = "not_run";
