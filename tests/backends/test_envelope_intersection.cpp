@@ -42,3 +42,36 @@ TYPED_TEST(EnvelopeTest, SharedEndpointIsAllowedOnlyWithDisjointCones) {
 
 }  // namespace
 }  // namespace bguard::test
+
+namespace bguard::test {
+namespace {
+
+template <class B>
+EnvelopeIntervals intervals(const Envelope<typename B::FT>& e) {
+  EnvelopeIntervals iv;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto x = B::to_interval(e[k].x), y = B::to_interval(e[k].y);
+    iv.v[k] = {x.first, x.second, y.first, y.second};
+  }
+  return iv;
+}
+
+TYPED_TEST(EnvelopeTest, IntervalFilterOnlyEverProvesSeparation) {
+  using B = TypeParam;
+  const auto a = diamond<B>(0, 0, 2, 0, Rational(1, 4));
+  const auto far = diamond<B>(3, 0, 5, 0, Rational(1, 4));
+  EXPECT_TRUE(certainly_separated(intervals<B>(a), intervals<B>(far)));
+  // Whenever the filter says "separated", the exact test must agree; conflicts,
+  // touching and shared endpoints are never claimed separated.
+  for (const auto& b : {diamond<B>(1, -1, 1, 1, Rational(1, 4)), diamond<B>(1, Rational(1, 2), 1, 2, Rational(1, 4)),
+                        diamond<B>(2, 0, 4, 0, Rational(1, 4)), diamond<B>(2, 0, 0, Rational(1, 2), Rational(1, 4)),
+                        diamond<B>(Rational(1, 2), 0, Rational(3, 2), 0, Rational(1, 10))})
+    EXPECT_FALSE(certainly_separated(intervals<B>(a), intervals<B>(b)));
+  // Separated by a gap of one part in 10^12: still proven (doubles have room).
+  const auto near = diamond<B>(Rational(2000000000001, 1000000000000), 0, 4, 0, Rational(1, 4));
+  EXPECT_FALSE(envelopes_conflict<B>(a, near));
+  EXPECT_TRUE(certainly_separated(intervals<B>(a), intervals<B>(near)));
+}
+
+}  // namespace
+}  // namespace bguard::test
