@@ -26,18 +26,11 @@ if(NOT BGUARD_GIT_COMMIT)
   set(BGUARD_GIT_COMMIT "unknown")
 endif()
 
-# Modules can be switched off so that work on one does not need the others to build.
-option(BGUARD_WITH_BACKENDS "Build the meshing pipeline (backends/)" ON)
-
 add_subdirectory(core)
-if(BGUARD_WITH_BACKENDS)
-  add_subdirectory(backends)
-endif()
-foreach(dir verify datasets_gen harness)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(backends)
+add_subdirectory(verify)
+add_subdirectory(datasets_gen)
+add_subdirectory(harness)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)
