@@ -53,9 +53,7 @@ class Mesher {
     predicate_stats() = {};
     res_.stats.input_curves = set_.curves.size();
     try {
-      if (prepare() && step(Step::bisect_until_guardable) && step1() && step(Step::resolve_envelope_conflicts) &&
-          step2() && step(Step::triangulate) && step3() && step(Step::curved_elements) && step4() &&
-          step(Step::straight_elements) && step5()) {
+      if (prepare() && step1() && step2() && step3() && step4() && step5()) {
         res_.ok = true;
         assemble();
       }
@@ -70,11 +68,6 @@ class Mesher {
   }
 
  private:
-  bool step(Step s) {
-    current_ = s;
-    return true;
-  }
-
   bool fail(Step s, std::string why) {
     res_.ok = false;
     res_.failed_step = s;
@@ -117,6 +110,7 @@ class Mesher {
 
   // --- step (1)
   bool step1() {
+    current_ = Step::bisect_until_guardable;
     const auto t0 = Clock::now();
     for (std::size_t k = 0; k < exact_curves_.size(); ++k) {
       Piece<B> root;
@@ -147,6 +141,7 @@ class Mesher {
 
   // --- step (2)
   bool step2() {
+    current_ = Step::resolve_envelope_conflicts;
     const auto t0 = Clock::now();
     if (std::string err = resolve_envelope_conflicts(pieces_, mu_, opt_, res_.stats); !err.empty())
       return fail(Step::resolve_envelope_conflicts, err);
@@ -165,6 +160,7 @@ class Mesher {
 
   // --- step (3)
   bool step3() {
+    current_ = Step::triangulate;
     const auto t0 = Clock::now();
     std::vector<std::pair<std::size_t, std::size_t>> constraints;
     for (std::size_t i = 0; i < pieces_.size(); ++i) {
@@ -247,6 +243,7 @@ class Mesher {
 
   // --- step (4)
   bool step4() {
+    current_ = Step::curved_elements;
     const auto t0 = Clock::now();
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
@@ -257,11 +254,15 @@ class Mesher {
       V* net = &curved_nets_[g * m];
       const bool ok = gt.side == 0 ? curved_element_net<B>(p.c, p.left, net)
                                    : curved_element_net<B>(reversed(p.c), p.right, net);
-      if (!ok || (self_check_ && !satisfies_prop39<B>(net, n)))
+      const char* why = !ok ? "has a degenerate construction (parallel lines, or the guard not above the control "
+                              "polygon: possible only through rounding)"
+                            : (self_check_ && !satisfies_prop39<B>(net, n))
+                                  ? "violates the Prop. 3.9 premise (numerical degeneracy)"
+                                  : nullptr;
+      if (why)
         return fail(Step::curved_elements, curve_label(set_, p.curve) + ": guarding triangle on [" +
-                                               rational_to_string(p.s0) + ", " + rational_to_string(p.s1) +
-                                               "] (" + (gt.side == 0 ? "left" : "right") +
-                                               " side) violates the Prop. 3.9 premise (numerical degeneracy)");
+                                               rational_to_string(p.s0) + ", " + rational_to_string(p.s1) + "] (" +
+                                               (gt.side == 0 ? "left" : "right") + " side) " + why);
       // Straight edges b->c (p_n -> o) and c->a (o -> p_0), shared with straight triangles.
       std::vector<V> bc, ca;
       for (int t = 0; t <= n; ++t) {
@@ -278,6 +279,7 @@ class Mesher {
 
   // --- step (5)
   bool step5() {
+    current_ = Step::straight_elements;
     const auto t0 = Clock::now();
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
@@ -355,7 +357,7 @@ class Mesher {
 
   const CurveSet& set_;
   const PipelineOptions& opt_;
-  Step current_ = Step::input;
+  Step current_ = Step::input;  ///< the step running, for failures raised as exceptions
   PipelineResult<FT> res_;
   int degree_ = 1;
   FT mu_{};
