@@ -258,12 +258,15 @@ int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) 
   std::size_t next = 0, done_now = 0;
   const auto t0 = Clock::now();
   auto last_print = t0 - std::chrono::hours(1);
+  std::size_t last_printed_done = std::size_t(-1);
   const bool tty = ::isatty(2);
   auto progress = [&](bool force) {
     if (!opt.progress) return;
     const auto now = Clock::now();
     const double since = std::chrono::duration<double>(now - last_print).count();
     if (!force && since < (tty ? 0.5 : 10.0)) return;
+    if (force && last_printed_done == done_now) return;  // the final line is already on screen
+    last_printed_done = done_now;
     last_print = now;
     const double el = std::chrono::duration<double>(now - t0).count();
     const double rate = el > 0 ? double(done_now) / el : 0;
