@@ -54,3 +54,25 @@ TYPED_TEST(PredicateTest, AgreeWithExactRationalSigns) {
 
 }  // namespace
 }  // namespace bguard::test
+
+namespace bguard::test {
+namespace {
+TEST(ExactIntervals, EncloseEveryRational) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<long long> num(-(1LL << 62), 1LL << 62), den(1, 1LL << 62);
+  for (int trial = 0; trial < 20000; ++trial) {
+    Rational q(mpz_class(std::to_string(num(rng))) * mpz_class(std::to_string(num(rng))),
+               mpz_class(std::to_string(den(rng))));
+    q.canonicalize();
+    if (trial % 3 == 0) q = q / Rational(mpz_class(1) << (trial % 900));  // tiny, down to subnormal range
+    if (trial % 7 == 0) q = rational_from_double(q.get_d());             // exactly a double
+    const auto [lo, hi] = ExactBackend::to_interval(q);
+    ASSERT_LE(lo, hi);
+    ASSERT_LE(rational_from_double(lo), q) << trial;
+    ASSERT_GE(rational_from_double(hi), q) << trial;
+    if (trial % 7 == 0) ASSERT_TRUE(rational_from_double(lo) == q || rational_from_double(hi) == q) << trial;
+  }
+  EXPECT_EQ(ExactBackend::to_interval(Rational(0)), std::make_pair(0.0, 0.0));
+}
+}  // namespace
+}  // namespace bguard::test
