@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
 #include "core/rational.hpp"
@@ -54,11 +55,7 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
   std::string shard = "1/1";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](std::string& dst) {
-      if (i + 1 >= argc) return false;
-      dst = argv[++i];
-      return true;
-    };
+    auto value = [&](std::string& dst) { return next_value(argc, argv, i, dst); };
     std::string v;
     if (a == "--datasets" || a == "--dataset") {
       while (i + 1 < argc && argv[i + 1][0] != '-') opt.datasets.push_back(argv[++i]);

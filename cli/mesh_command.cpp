@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "backends/pipeline.hpp"
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "backends/stats_json.hpp"
 #include "core/curve_io.hpp"
@@ -74,11 +75,7 @@ int run_mesh(int argc, char** argv) {
   bool check = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](std::string& dst) {
-      if (i + 1 >= argc) return false;
-      dst = argv[++i];
-      return true;
-    };
+    auto value = [&](std::string& dst) { return next_value(argc, argv, i, dst); };
     if (a == "-o" || a == "--output") { if (!value(out)) return usage_error("-o needs a path"); }
     else if (a == "--backend") { if (!value(backend)) return usage_error("--backend needs a name"); }
     else if (a == "--mu") { if (!value(mu_text)) return usage_error("--mu needs a number"); }
