@@ -28,6 +28,14 @@ struct ExactBackend {
   /// later constructions cheap.
   static FT between(const FT& a, const FT& b) { return simplest_between(a, b); }
 
+  /// Sub-curves are exact: nothing to keep beside the control points.
+  struct CurveCompanion {};
+  static Poly<FT> curve_points(const Poly<Rational>& exact, CurveCompanion&) { return exact; }
+  static std::pair<Poly<FT>, Poly<FT>> bisect_curve(const Poly<FT>& c, const CurveCompanion&, CurveCompanion&,
+                                                    CurveCompanion&) {
+    return bisect(c);
+  }
+
   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
   static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);

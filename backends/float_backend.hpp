@@ -5,6 +5,15 @@
 // GMP fallback on the double inputs. The norm is the same 1-norm as in the
 // exact backend, so both backends run the same construction and differ only in
 // rounding (a differential test compares them).
+//
+// Sub-curves (Sec. 3.2) are the one construction done better than by plain
+// double de Casteljau: the paper notes (Sec. 3.7) that rounding in repeated
+// bisection can make sub-curves violate the input assumptions; here every
+// piece's control points are the exact restriction of the input curve,
+// correctly rounded (nearest double), so the error is at most half an ulp at
+// any depth and a piece depends only on its interval, not on how it was
+// reached. A float mesh's curve edges are therefore certifiable as exactly the
+// rounded input restriction (`bguard verify --conformance rounded`).
 #pragma once
 
 #include <cmath>
@@ -18,7 +27,7 @@ struct FloatBackend {
   using FT = double;
   static constexpr const char* name = "float";
 
-  static FT from_rational(const Rational& q) { return q.get_d(); }
+  static FT from_rational(const Rational& q) { return nearest_double(q); }
   static Rational to_rational(const FT& v) { return rational_from_double(v); }
   static bool is_finite(const FT& v) { return std::isfinite(v); }
   static FT norm(const Vec2<FT>& v) { return std::fabs(v.x) + std::fabs(v.y); }
@@ -27,6 +36,19 @@ struct FloatBackend {
   /// A number strictly between a < b (the midpoint; may round onto an end
   /// in degenerate cases, which the self-check then reports).
   static FT between(const FT& a, const FT& b) { return 0.5 * a + 0.5 * b; }
+
+  /// The exact control points of a piece whose doubles are rounded; empty
+  /// when the doubles are the exact values (always so on lattice data).
+  struct CurveCompanion {
+    Poly<Rational> exact;
+  };
+  /// Nearest doubles of `exact`; keeps `exact` in `out` unless all are exact.
+  static Poly<FT> curve_points(const Poly<Rational>& exact, CurveCompanion& out);
+  /// Halves at t = 1/2, correctly rounded from the exact halves. Double de
+  /// Casteljau is used when it is error-free (checked by TwoSum), the exact
+  /// halves otherwise.
+  static std::pair<Poly<FT>, Poly<FT>> bisect_curve(const Poly<FT>& c, const CurveCompanion& cc,
+                                                    CurveCompanion& left, CurveCompanion& right);
 
   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);

@@ -23,6 +23,7 @@ struct Piece {
   int depth = 0;             ///< number of bisections from the input curve
   Rational s0 = 0, s1 = 1;   ///< parameter interval in the input curve's own parameter
   Poly<FT> c;                ///< control points, degree n
+  typename B::CurveCompanion companion{};  ///< what B keeps to construct the halves (backend_concept.hpp)
   bool guard_left = true, guard_right = true;  ///< sides that get a guarding triangle
   FT w_hat{};                ///< the curve's initial width (Sec. 3.2), fixed during step (2)
   // Filled by make_guarded():
@@ -76,11 +77,12 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
 }
 
 /// Bisects a piece at t = 1/2 (Sec. 3.2): two children with the parent's
-/// sides and w_hat, parameter intervals halved exactly.
+/// sides and w_hat, parameter intervals halved exactly, control points by the
+/// backend's sub-curve construction (exact, or the nearest doubles).
 template <Backend B>
 std::pair<Piece<B>, Piece<B>> bisect_piece(const Piece<B>& p) {
-  auto [l, r] = bisect(p.c);
   Piece<B> a, b;
+  auto [l, r] = B::bisect_curve(p.c, p.companion, a.companion, b.companion);
   a.curve = b.curve = p.curve;
   a.depth = b.depth = p.depth + 1;
   const Rational mid = (p.s0 + p.s1) / 2;

@@ -117,7 +117,7 @@ class Mesher {
       root.curve = k;
       root.s0 = set_.curves[k].t_start;
       root.s1 = set_.curves[k].t_end;
-      root.c = convert_poly<FT>(exact_curves_[k]);
+      root.c = B::curve_points(exact_curves_[k], root.companion);
       root.guard_left = sides_.sides[k].left;
       root.guard_right = sides_.sides[k].right;
       const std::size_t first = pieces_.size();

@@ -1,4 +1,4 @@
-// bguard verify MESH.json --curves INPUT.json [--report REPORT.json]
+// bguard verify MESH.json --curves INPUT.json [--report REPORT.json] [--conformance exact|rounded]
 // Exit codes (core/errors.hpp): 0 certified; 1 invalid or undecided; 2 usage;
 // 3 invalid input file; 5 I/O error.
 #include <cstdio>
@@ -19,7 +19,9 @@ int usage(const char* why) {
   if (why) std::fprintf(stderr, "bguard verify: %s\n", why);
   std::fprintf(stderr,
                "usage: bguard verify MESH.json --curves INPUT.json [--report REPORT.json]\n"
-               "       [--max-subdivisions N] [--no-quality]\n"
+               "       [--conformance exact|rounded] [--max-subdivisions N] [--no-quality]\n"
+               "  --conformance rounded: curve edges must be the nearest doubles of the input\n"
+               "                         curve's restriction (float meshes) instead of exactly it\n"
                "exit codes: 0 certified, 1 invalid or undecided, 2 usage, 3 invalid input file, 5 I/O error\n");
   return kExitUsage;
 }
@@ -52,6 +54,12 @@ int run_verify(int argc, char** argv) {
       const unsigned long long k = v ? std::strtoull(v, &end, 10) : 0;
       if (!v || *end) return usage("--max-subdivisions needs a non-negative integer");
       opt.jacobian.max_subdivisions = std::size_t(k);
+    } else if (a == "--conformance") {
+      const char* v = value("--conformance");
+      const std::string m = v ? v : "";
+      if (m == "exact") opt.conformance = verify::ConformanceMode::exact;
+      else if (m == "rounded") opt.conformance = verify::ConformanceMode::rounded;
+      else return usage("--conformance needs exact or rounded");
     } else if (a == "--no-quality") {
       opt.quality = false;
     } else if (!a.empty() && a[0] == '-') {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace bguard {
 
@@ -45,6 +46,38 @@ bool exact_double(const Rational& q, double* out) {
   if (rational_from_double(d) != q) return false;
   if (out) *out = d;
   return true;
+}
+
+double nearest_double(const Rational& q) {
+  const int s = sgn(q);
+  if (s == 0) return 0.0;
+  {  // fast path: q is a double (mpq_get_d truncates, so it is then exact)
+    double d;
+    if (exact_double(q, &d)) return d;
+  }
+  mpz_class a = abs(q.get_num());
+  const mpz_class& b = q.get_den();
+  // E = floor(log2(a / b)): 2^E <= a/b < 2^(E+1).
+  long e = long(mpz_sizeinbase(a.get_mpz_t(), 2)) - long(mpz_sizeinbase(b.get_mpz_t(), 2));
+  {
+    mpz_class lhs = a, rhs = b;
+    if (e >= 0) rhs <<= e; else lhs <<= -e;
+    if (lhs < rhs) --e;
+  }
+  if (e > 1023) return s * std::numeric_limits<double>::infinity();
+  // Scale so that the integer part is the 53-bit significand (normal range)
+  // or the multiple of 2^-1074 (subnormal range), then round the remainder.
+  const long k = e >= -1022 ? 52 - e : 1074;
+  mpz_class num = a, den = b;
+  if (k >= 0) num <<= k; else den <<= -k;
+  mpz_class m, r;
+  mpz_fdiv_qr(m.get_mpz_t(), r.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  r <<= 1;
+  const int c = cmp(r, den);
+  if (c > 0 || (c == 0 && mpz_odd_p(m.get_mpz_t()))) m += 1;
+  // m <= 2^53 is a double; the scaling is exact (or overflows to inf when
+  // rounding carried 2^1024 - 2^970 and more up to 2^1024).
+  return s * std::ldexp(m.get_d(), int(-k));
 }
 
 std::string double_to_string(double v) {

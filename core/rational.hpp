@@ -27,6 +27,12 @@ Rational rational_from_double(double v);
 /// True iff q is exactly representable as a double (then *out receives it).
 bool exact_double(const Rational& q, double* out = nullptr);
 
+/// The double nearest to q, ties to even (IEEE 754 round-to-nearest of the
+/// exact value, subnormals included; +-inf beyond the double range). A
+/// construction rounded this way is off by at most half an ulp, however deep
+/// the exact construction was. Exact doubles come back unchanged.
+double nearest_double(const Rational& q);
+
 /// Shortest decimal text that reads back as exactly v (std::to_chars).
 std::string double_to_string(double v);
 

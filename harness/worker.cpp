@@ -19,6 +19,7 @@
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/mesh_io.hpp"
+#include "verify/conformance.hpp"
 #include "verify/verify_mesh.hpp"
 
 namespace bguard::harness {
@@ -101,9 +102,18 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
   }
   const auto tv = Clock::now();
   const Mesh<Rational> exact = exact_copy(res.mesh);
-  const verify::VerifyReport rep = verify::verify_mesh(exact, set);
+  // A float mesh is held to rounded conformance (its curve edges are the
+  // nearest doubles of the input restriction, float_backend.hpp); it is
+  // "certified" outright only if its edges are also exactly on the curves
+  // (then the exact-mode checks pass as well: same edges, same domain).
+  verify::VerifyOptions vo;
+  const bool doubles = req.backend == FloatBackend::name;
+  if (doubles) vo.conformance = verify::ConformanceMode::rounded;
+  const verify::VerifyReport rep = verify::verify_mesh(exact, set, vo);
+  const bool strictly_conforming = !doubles || (rep.certified() && verify::check_conformance(exact, set).passed());
   row["ms"]["verify"] = ms_since(tv);
-  v["verdict"] = rep.certified() ? "certified" : "not_certified";
+  v["verdict"] = rep.certified() ? (strictly_conforming ? "certified" : "certified_rounded") : "not_certified";
+  v["conformance_mode"] = verify::to_string(vo.conformance);
   if (!rep.certified()) {
     std::string why;
     for (const auto& c : rep.checks)

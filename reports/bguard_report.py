@@ -148,14 +148,16 @@ def report(dirs, out, kernels, title, mesh_limit):
     doc.h(1, "Run context")
     context_block(doc, contexts)
     doc.h(1, "Summary")
-    doc.table(tables.summary(df), "Outcome and exact certification (verify/) per backend", index=False)
+    doc.table(tables.summary(df), "Outcome and exact certification (verify/) per backend; 'certified (rounded)': "
+                                  "a float mesh certified with rounded conformance (its curve edges are the nearest "
+                                  "doubles of the input curve pieces)", index=False)
     if len(df) == 0:
         doc.note("These results hold no runs.")
     fails = df[df.outcome != "success"]
     if len(fails):
         show = fails[["key", "failure_kind", "failed_step", "reason"]].head(30)
         doc.table(show, f"Failures (first {len(show)} of {len(fails)})", index=False)
-    notcert = df[(df.outcome == "success") & (df.verdict != "certified")]
+    notcert = df[(df.outcome == "success") & ~df.verdict.isin(["certified", "certified_rounded"])]
     if len(notcert):
         doc.table(notcert[["key", "verdict", "min_det_lower_bound", "degenerate_in_double"]].head(30),
                   f"Successful runs not certified by the verifier (first 30 of {len(notcert)})", index=False)

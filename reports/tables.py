@@ -23,16 +23,20 @@ def mu_sort_key(mu):
 
 
 def summary(df):
-    """Per backend: runs, success, failures by kind, certified, verified share."""
+    """Per backend: runs, success, failures by kind, certified, verified share.
+    "certified (rounded)": float meshes certified with rounded conformance (curve
+    edges are the nearest doubles of the input curve pieces, not the pieces)."""
     rows = []
     for b in _backends(df):
         d = df[df.backend == b]
         ok = d[d.outcome == "success"]
         cert = int((d.verdict == "certified").sum())
+        cert_r = int((d.verdict == "certified_rounded").sum())
         kinds = d[d.outcome != "success"].failure_kind.fillna("?").value_counts()
         rows.append({"backend": b, "runs": len(d), "success": len(ok), "failure": len(d) - len(ok),
                      "failure kinds": ", ".join(f"{k} {v}" for k, v in kinds.items()) or "–",
                      "certified": cert,
+                     "certified (rounded)": cert_r,
                      "certified / success": f"{100.0 * cert / len(ok):.1f}%" if len(ok) else "–",
                      "certified / runs": f"{100.0 * cert / len(d):.1f}%" if len(d) else "–"})
     return pd.DataFrame(rows)
@@ -44,7 +48,7 @@ def table1(df):
     rows = []
     datasets = list(dict.fromkeys(df["dataset"].dropna()))
     for b in _backends(df):
-        for meas in ("Failure", "Success", "Total", "Certified"):
+        for meas in ("Failure", "Success", "Total", "Certified", "Certified (rounded)"):
             row = {"backend": b, "": meas}
             for ds in datasets:
                 d = df[(df.backend == b) & (df.dataset == ds)]
@@ -54,8 +58,10 @@ def table1(df):
                     v = int((d.outcome == "success").sum())
                 elif meas == "Total":
                     v = len(d)
-                else:
+                elif meas == "Certified":
                     v = int((d.verdict == "certified").sum())
+                else:
+                    v = int((d.verdict == "certified_rounded").sum())
                 row[(ds, "ours")] = v
                 pd_ = paper_dataset(ds)
                 pub = paper.TABLE1.get(b, {}).get(pd_) if pd_ else None
@@ -63,7 +69,8 @@ def table1(df):
                     row[(ds, "paper")] = "–"
                 else:
                     row[(ds, "paper")] = {"Failure": pub[0], "Success": pub[1], "Total": sum(pub),
-                                          "Certified": pub[1] if b == "exact" else "n/r"}[meas]
+                                          "Certified": pub[1] if b == "exact" else "n/r",
+                                          "Certified (rounded)": "n/r"}[meas]
             rows.append(row)
     out = pd.DataFrame(rows)
     if len(out):

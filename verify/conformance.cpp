@@ -1,6 +1,7 @@
 #include "verify/conformance.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "core/bezier.hpp"
@@ -33,11 +34,17 @@ void homogeneous_piece(const InputCurve& c, const Rational& t0, const Rational& 
 
 }  // namespace
 
-CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves) {
+const char* to_string(ConformanceMode m) { return m == ConformanceMode::exact ? "exact" : "rounded"; }
+
+CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves, ConformanceMode mode) {
   CheckResult r;
   r.name = "conformance";
-  r.note = "tagged edges compared exactly with the restricted, degree-elevated input curves; coverage of "
-           "each curve's [t_start, t_end] counted exactly";
+  r.note = mode == ConformanceMode::exact
+               ? "tagged edges compared exactly with the restricted, degree-elevated input curves; coverage of "
+                 "each curve's [t_start, t_end] counted exactly"
+               : "rounded mode: tagged edges compared exactly with the nearest doubles (ties to even) of the "
+                 "restricted, degree-elevated input curves; coverage of each curve's [t_start, t_end] counted exactly";
+  const bool rounded = mode == ConformanceMode::rounded;
   const int n = mesh.degree;
   const std::size_t per = mesh.points_per_triangle();
   const bool closed = mesh.domain == DomainMode::closed;
@@ -81,7 +88,10 @@ CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves
     std::vector<Rational> ratio(n + 1);
     for (int s = 0; s <= n && ok; ++s) {
       const Rational& cw = hw[s].x;  // > 0: positive weights, convex combinations
-      const Vec2<Rational> expect(hxy[s].x / cw, hxy[s].y / cw);
+      Vec2<Rational> expect(hxy[s].x / cw, hxy[s].y / cw);
+      if (rounded)
+        for (Rational* v : {&expect.x, &expect.y})
+          if (const double d = nearest_double(*v); std::isfinite(d)) *v = rational_from_double(d);
       const Vec2<Rational>& got = mesh.control_points[base + pos[s]];
       if (got != expect) {
         ok = false;

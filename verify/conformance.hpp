@@ -7,6 +7,12 @@
 //   homogeneous sub-curve is compared up to a Möbius reparametrisation: the
 //   points must be equal and the weights w'_i = c * rho^i * w_i for constants
 //   c, rho > 0.
+// * Rounded mode (`ConformanceMode::rounded`, for meshes stored in doubles):
+//   each control point must instead be the nearest double (ties to even) of
+//   that exact one: the strongest statement a double mesh can satisfy in
+//   general, since a restricted or elevated curve with double control points
+//   rarely has double control points (BG Sec. 3.7). It is still an exact
+//   check: one ulp off is rejected. Weights are compared as in exact mode.
 // * Coverage: the intervals tagged on each curve cover [t_start, t_end] (the
 //   curve's own parameter range) exactly k times almost everywhere, k = 1 for a
 //   boundary-role curve in closed mode and k = 2 otherwise (two-sided curves).
@@ -18,8 +24,14 @@
 
 namespace bguard::verify {
 
+/// What "on the curve" means for a tagged edge: exactly the restricted input
+/// curve, or its nearest doubles (see above).
+enum class ConformanceMode { exact, rounded };
+const char* to_string(ConformanceMode m);
+
 /// `mode` is the mesh's domain mode (closed or bbox). Codes: curve_index,
 /// bad_interval, duplicate_tag, curve_degree, edge_not_on_curve, coverage.
-CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves);
+CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves,
+                              ConformanceMode mode = ConformanceMode::exact);
 
 }  // namespace bguard::verify

@@ -72,7 +72,23 @@ Rational integral_x_dy(const std::vector<Vec2<Rational>>& c) {
   return s / 2;
 }
 
-CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, PartitionFigures* figures) {
+namespace {
+/// Balanced (pairwise) summation: adding thousands of fractions one by one
+/// grows one huge common denominator step by step (quadratic cost); a
+/// pairwise tree keeps the operands of each addition of similar size.
+Rational balanced_sum(std::vector<Rational> terms) {
+  while (terms.size() > 1) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i + 1 < terms.size(); i += 2) terms[k++] = terms[i] + terms[i + 1];
+    if (terms.size() % 2) terms[k++] = terms.back();
+    terms.resize(k);
+  }
+  return terms.empty() ? Rational(0) : terms.front();
+}
+}  // namespace
+
+CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, PartitionFigures* figures,
+                            ConformanceMode mode) {
   CheckResult r;
   r.name = "partition";
   PartitionFigures fig;
@@ -229,10 +245,20 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
     }
     if (dir_ok && !rational) {
       loop_area.assign(loops.size(), Rational(0));
-      for (const auto& [c, ld] : curve_loop_dir) {
-        const InputCurve& ic = curves.curves[c];
-        if (!ic.is_polynomial()) continue;
-        loop_area[ld.first] += ld.second * integral_x_dy(restrict_to(ic.poles, ic.t_start, ic.t_end));
+      if (mode == ConformanceMode::exact) {
+        for (const auto& [c, ld] : curve_loop_dir) {
+          const InputCurve& ic = curves.curves[c];
+          if (!ic.is_polynomial()) continue;
+          loop_area[ld.first] += ld.second * integral_x_dy(restrict_to(ic.poles, ic.t_start, ic.t_end));
+        }
+      } else {
+        // The rounded domain: its boundary is the mesh's boundary edges.
+        for (std::size_t a = 0; a < loops.size(); ++a) {
+          std::vector<Rational> terms;
+          terms.reserve(loops[a].size());
+          for (std::size_t k : loops[a]) terms.push_back(integral_x_dy(edge_poly(std::size_t(boundary[k].t), boundary[k].e)));
+          loop_area[a] = balanced_sum(std::move(terms));
+        }
       }
       // Nesting depth: how many other loops wind around a point of this loop.
       loop_depth.assign(loops.size(), 0);
@@ -308,20 +334,11 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
   if (!rational && r.status == CheckStatus::passed && !loop_area.empty()) {
     Rational domain;
     for (std::size_t a = 0; a < loop_area.size(); ++a) { const Rational m = abs(loop_area[a]); if (loop_depth[a] % 2 == 0) domain += m; else domain -= m; }
-    // Balanced (pairwise) summation: adding thousands of fractions one by one
-    // grows one huge common denominator step by step (quadratic cost); a
-    // pairwise tree keeps the operands of each addition of similar size.
     std::vector<Rational> terms;
     terms.reserve(3 * mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
       for (int e = 0; e < 3; ++e) terms.push_back(integral_x_dy(edge_poly(t, e)));
-    while (terms.size() > 1) {
-      std::size_t k = 0;
-      for (std::size_t i = 0; i + 1 < terms.size(); i += 2) terms[k++] = terms[i] + terms[i + 1];
-      if (terms.size() % 2) terms[k++] = terms.back();
-      terms.resize(k);
-    }
-    const Rational sum = terms.empty() ? Rational(0) : terms.front();
+    const Rational sum = balanced_sum(std::move(terms));
     fig.element_area_sum = sum;
     fig.domain_area = domain;
     fig.area_available = true;

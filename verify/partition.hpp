@@ -27,11 +27,16 @@
 //    with loop areas from the input curves' Bernstein integrals. Rational
 //    elements have no rational area, so this cross-check is not applicable
 //    there (the certificate above does not need it).
+//  * rounded conformance mode (meshes in doubles, see conformance.hpp): the
+//    domain is the one bounded by the rounded curve pieces, so the loop areas
+//    (orientation and area cross-check) are the exact integrals over the
+//    mesh's own boundary edges rather than over the input curves.
 #pragma once
 
 #include "core/curve_set.hpp"
 #include "core/mesh.hpp"
 #include "verify/check_result.hpp"
+#include "verify/conformance.hpp"
 
 namespace bguard::verify {
 
@@ -47,7 +52,8 @@ struct PartitionFigures {
 /// non_manifold_vertex, boundary_not_on_domain, boundary_curve_inside,
 /// boundary_coverage, boundary_direction, loop_orientation, vertex_winding,
 /// area_mismatch; undecided: loop_nesting.
-CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, PartitionFigures* figures = nullptr);
+CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, PartitionFigures* figures = nullptr,
+                            ConformanceMode mode = ConformanceMode::exact);
 
 /// Exact integral of x dy along a polynomial Bézier curve on [0, 1].
 Rational integral_x_dy(const std::vector<Vec2<Rational>>& poles);

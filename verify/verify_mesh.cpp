@@ -64,6 +64,7 @@ nlohmann::json num(double v) {
 
 std::string VerifyReport::summary() const {
   std::string s = certified() ? "CERTIFIED" : "NOT CERTIFIED";
+  if (conformance == ConformanceMode::rounded) s += " (rounded conformance: curve edges are the nearest doubles of the input curve)";
   s += ": " + std::to_string(elements.size()) + " elements\n";
   for (const auto& c : checks) {
     s += "  " + c.name + ": " + to_string(c.status);
@@ -95,6 +96,7 @@ std::string VerifyReport::to_json() const {
   j["format"] = "bguard-verify-report";
   j["version"] = 1;
   j["certified"] = certified();
+  j["conformance_mode"] = to_string(conformance);
   j["seconds"] = seconds;
   json cs = json::array();
   for (const auto& c : checks) {
@@ -175,9 +177,10 @@ VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, con
     rep.min_lower_bound = 0;
   }
   rep.checks.push_back(std::move(reg));
-  rep.checks.push_back(check_conformance(mesh, curves));
+  rep.conformance = opt.conformance;
+  rep.checks.push_back(check_conformance(mesh, curves, opt.conformance));
   rep.checks.push_back(check_continuity(mesh));
-  CheckResult part = check_partition(mesh, curves, &rep.partition);
+  CheckResult part = check_partition(mesh, curves, &rep.partition, opt.conformance);
   if (curves.domain != DomainMode::auto_detect && curves.domain != mesh.domain)
     part.add("domain_mode", std::string("the curves request domain mode ") + to_string(curves.domain) +
                                 " but the mesh is in mode " + to_string(mesh.domain));

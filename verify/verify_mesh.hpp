@@ -18,6 +18,9 @@ namespace bguard::verify {
 struct VerifyOptions {
   JacobianBoundOptions jacobian;
   bool quality = true;  ///< compute the double-precision quality figures
+  /// exact: curve edges are the input restrictions; rounded: their nearest
+  /// doubles (float meshes, conformance.hpp). The report states the mode.
+  ConformanceMode conformance = ConformanceMode::exact;
 };
 
 struct ElementReport {
@@ -38,6 +41,7 @@ struct VerifyReport {
   double min_lower_bound = 0;
   double seconds = 0;
   bool quality_computed = false;
+  ConformanceMode conformance = ConformanceMode::exact;  ///< the mode the conformance check ran in
 
   bool certified() const;
   const CheckResult* check(const std::string& name) const;

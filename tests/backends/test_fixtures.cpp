@@ -59,6 +59,15 @@ TYPED_TEST(FixtureTest, ExpectedCountsAndCertifiedByTheVerifier) {
     if (!rep.check("conformance")->passed())
       for (const auto& f : rep.check("conformance")->findings)
         EXPECT_TRUE(f.code == "edge_not_on_curve" || f.code == "coverage") << f.code << ": " << f.message;
+    // A mesh in doubles is certified in rounded mode: every curve edge is the
+    // nearest doubles of the input restriction (float_backend.hpp).
+    if (ex.contains("certified_rounded")) {
+      verify::VerifyOptions vo;
+      vo.conformance = verify::ConformanceMode::rounded;
+      vo.quality = false;
+      const verify::VerifyReport rr = verify::verify_mesh(exact_copy(r.mesh), set, vo);
+      EXPECT_EQ(rr.certified(), ex["certified_rounded"].get<bool>()) << rr.summary();
+    }
   }
 }
 

@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+
 #include "core/rational.hpp"
 
 using namespace bguard;
@@ -29,4 +35,52 @@ TEST(Rational, DoubleRoundTripIsExact) {
   Rational half(-2, 4);
   half.canonicalize();
   EXPECT_EQ(rational_to_string(half), "-1/2");
+}
+
+// nearest_double: q = d + f * (next(d) - d) for a double d and a fraction f of
+// its ulp gap must round to d for f < 1/2, to next(d) for f > 1/2, and to the
+// one with the even significand for f = 1/2 (IEEE 754 round-to-nearest-even).
+TEST(Rational, NearestDoubleRoundsToNearestTiesToEven) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mant(-1.0, 1.0);
+  std::uniform_int_distribution<int> expo(-1074, 1023);
+  auto even = [](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return (bits & 1u) == 0;
+  };
+  int checked = 0;
+  for (int i = 0; i < 4000; ++i) {
+    double d = std::ldexp(mant(rng), expo(rng) % 1024);
+    if (i % 5 == 0) d = std::ldexp(double(i % 3 + 1), -1074 + i % 60);  // subnormal range
+    if (!std::isfinite(d) || d == 0) continue;
+    const double nx = std::nextafter(d, d > 0 ? INFINITY : -INFINITY);
+    if (!std::isfinite(nx)) continue;
+    const Rational qd = rational_from_double(d), gap = rational_from_double(nx) - qd;
+    for (const Rational f : {Rational(1, 3), Rational(2, 3), Rational(1, 2), Rational(0), Rational(999, 1000),
+                             Rational(1, 1000000007)}) {
+      const Rational q = qd + f * gap;
+      const double want = f < Rational(1, 2) ? d : (f > Rational(1, 2) ? nx : (even(d) ? d : nx));
+      ASSERT_EQ(nearest_double(q), want) << "d=" << d << " f=" << f.get_str();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20000);
+}
+
+TEST(Rational, NearestDoubleAtTheEdgesOfTheRange) {
+  EXPECT_EQ(nearest_double(Rational(0)), 0.0);
+  EXPECT_EQ(nearest_double(Rational(1, 3)), 1.0 / 3.0);
+  EXPECT_EQ(nearest_double(Rational(-2, 3)), -2.0 / 3.0);
+  EXPECT_EQ(nearest_double(Rational(1, 10)), 0.1);
+  const Rational tiny = rational_from_double(std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(nearest_double(tiny / 2), 0.0);  // tie between 0 (even) and 2^-1074
+  EXPECT_EQ(nearest_double(tiny * Rational(3, 4)), std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(nearest_double(-tiny * Rational(3, 2)), -2 * std::numeric_limits<double>::denorm_min());  // tie -> even
+  const Rational big = rational_from_double(std::numeric_limits<double>::max());
+  EXPECT_EQ(nearest_double(big), std::numeric_limits<double>::max());
+  const Rational half_ulp = rational_from_double(std::ldexp(1.0, 970));  // half the top ulp 2^971
+  EXPECT_EQ(nearest_double(big + half_ulp / 2), std::numeric_limits<double>::max());
+  EXPECT_EQ(nearest_double(big + half_ulp), INFINITY);  // tie rounds to even: 2^1024 overflows
+  EXPECT_EQ(nearest_double(-big * 4), -INFINITY);
 }

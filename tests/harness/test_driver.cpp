@@ -86,6 +86,14 @@ TEST_F(BenchCli, OneVerifiedRowPerRunWithContextHeader) {
     EXPECT_TRUE(r["counts"].contains("bisections_step1") && r["counts"].contains("curved_elements"));
     EXPECT_TRUE(r["verify"].contains("min_det_lower_bound") && r["verify"].contains("degenerate_in_double"));
     if (r["backend"] == "exact") EXPECT_EQ(r["verify"]["verdict"], "certified") << k;
+    if (r["backend"] == "float") {
+      // Float meshes are held to rounded conformance; the two fixtures whose
+      // rounding is exact conform exactly too (tests/fixtures/expected.json).
+      EXPECT_EQ(r["verify"]["conformance_mode"], "rounded") << k;
+      const std::string inst = r["instance"].get<std::string>();
+      const bool exact_rounding = inst.find("authors_blob") != std::string::npos || inst.find("fig3_cubic") != std::string::npos;
+      EXPECT_EQ(r["verify"]["verdict"], exact_rounding ? "certified" : "certified_rounded") << k;
+    }
   }
   const auto rows = bguard::harness::read_rows((root / "ref" / "runs.jsonl").string());
   for (const char* f : {"step1", "step2", "step3", "step4", "step5", "verify"}) EXPECT_TRUE(rows[0]["ms"].contains(f)) << f;

@@ -124,6 +124,46 @@ TEST(Corpus, ConformingEdgeMovedByOneUlpIsRejected) {
   EXPECT_TRUE(r.check("continuity")->passed()) << r.summary();
 }
 
+// Rounded conformance (meshes stored in doubles, conformance.hpp): the
+// closed grid's curve edges have control points at thirds, which no double
+// holds. Rounded to the nearest doubles the mesh is certified in rounded mode
+// but not in exact mode, and one ulp off the nearest double is rejected.
+TEST(Corpus, RoundedConformanceAcceptsTheNearestDoublesAndNothingElse) {
+  Fixture f = closed_fixture();
+  for (auto& p : f.mesh.control_points) p = {rational_from_double(nearest_double(p.x)), rational_from_double(nearest_double(p.y))};
+  VerifyOptions rounded;
+  rounded.conformance = ConformanceMode::rounded;
+  const VerifyReport ok = verify_mesh(f.mesh, f.curves, rounded);
+  EXPECT_TRUE(ok.certified()) << ok.summary();
+  EXPECT_EQ(ok.conformance, ConformanceMode::rounded);
+  EXPECT_NE(ok.summary().find("rounded conformance"), std::string::npos);
+  EXPECT_NE(ok.to_json().find("\"conformance_mode\": \"rounded\""), std::string::npos);
+  EXPECT_EQ(ok.partition.boundary_loops, 1u);
+  EXPECT_EQ(ok.partition.element_area_sum, ok.partition.domain_area);
+
+  const VerifyReport strict = verify_mesh(f.mesh, f.curves);
+  EXPECT_FALSE(strict.certified());
+  EXPECT_TRUE(strict.has("conformance", "edge_not_on_curve")) << strict.summary();
+  EXPECT_TRUE(strict.check("continuity")->passed()) << strict.summary();
+
+  // The exact (unrounded) mesh is not what rounded mode accepts either.
+  const VerifyReport unrounded = verify_mesh(closed_fixture().mesh, f.curves, rounded);
+  EXPECT_TRUE(unrounded.has("conformance", "edge_not_on_curve")) << unrounded.summary();
+
+  // One ulp off the nearest double on the interface curve y = 1 (in both triangles).
+  const auto& ce = f.mesh.curve_edges.back();
+  ASSERT_EQ(ce.curve, 4);
+  const Vec2<Rational> target = f.mesh.control_points[edge_slots(f.mesh, ce.triangle, ce.edge)[1]];
+  ASSERT_FALSE(exact_double(closed_fixture().mesh.control_points[edge_slots(f.mesh, ce.triangle, ce.edge)[1]].x));
+  const Rational moved = rational_from_double(std::nextafter(target.x.get_d(), 5.0));
+  for (auto& p : f.mesh.control_points)
+    if (p == target) p.x = moved;
+  const VerifyReport off = verify_mesh(f.mesh, f.curves, rounded);
+  EXPECT_FALSE(off.certified());
+  EXPECT_TRUE(off.has("conformance", "edge_not_on_curve")) << off.summary();
+  EXPECT_TRUE(off.check("continuity")->passed()) << off.summary();
+}
+
 TEST(Corpus, GapBetweenTwoElementsIsRejected) {
   Fixture f = bbox_fixture();
   // Bend one triangle's side of an interior edge: the two elements no longer meet.
