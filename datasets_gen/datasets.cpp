@@ -142,7 +142,7 @@ Instance generate_instance(const GenParams& p, std::size_t index) {
   st = s;
   s = splitmix64(st) ^ (std::uint64_t(index) * 0x9E3779B97F4A7C15ull);
   st = s ^ (std::uint64_t(p.degree) << 48) ^ (std::uint64_t(p.curves) << 8) ^ (p.rational ? 1u : 0u) ^
-       (std::uint64_t(kGeneratorVersion) << 40);
+       (std::uint64_t(kSeedEpoch) << 40);
   Rng rng(splitmix64(st));
   RandomParams rp;
   rp.degree = p.degree;

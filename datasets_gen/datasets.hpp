@@ -7,7 +7,7 @@
 // that fail are rejected and resampled, and the rejections are counted.
 //
 // Determinism: an instance depends only on (dataset, parameters, seed, index,
-// kGeneratorVersion). Randomness comes from gen::Rng (xoshiro256**), and
+// kGeneratorVersion; the seed mixes kSeedEpoch). Randomness comes from gen::Rng (xoshiro256**), and
 // coordinates are integers on a lattice (or exact rationals) computed from
 // integer arithmetic and IEEE basic operations only (see detmath.hpp).
 #pragma once
@@ -23,8 +23,13 @@
 
 namespace bguard::gen {
 
-/// Bumped whenever any generator's output for a given seed changes.
-inline constexpr int kGeneratorVersion = 1;
+/// Bumped whenever any generator's output for a given seed changes (written
+/// to every manifest). History: 2 = D with more than 2,000 pieces draws
+/// curves shortened by sqrt(2000 / N) (random_sets.cpp); all else as in 1.
+inline constexpr int kGeneratorVersion = 2;
+/// Mixed into every instance seed. Kept at 1 when a version changes only some
+/// generators, so that the others keep their instances.
+inline constexpr int kSeedEpoch = 1;
 
 enum class DatasetKind { random, sweep, named };
 

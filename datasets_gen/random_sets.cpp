@@ -561,11 +561,18 @@ Instance generate_D(Rng& rng, const RandomParams& p) {
     for (char a : alive) live += a ? 1 : 0;
     return live + 2 * cr.size();
   };
-  auto params_ok = [&](const std::vector<Crossing>& cr) {
+  // The crossing constraints on cr = (crossings already accepted, which
+  // satisfy them) + cr[first..]: per curve, parameters away from the ends and
+  // from each other; split points apart. Only constraints that involve a new
+  // crossing can fail, so only those are checked (linear in |cr|, not
+  // quadratic: the difference between seconds and minutes at 10,000 pieces).
+  auto params_ok = [&](const std::vector<Crossing>& cr, std::size_t first) {
+    std::set<std::size_t> touched;
+    for (std::size_t i = first; i < cr.size(); ++i) touched.insert(cr[i].a), touched.insert(cr[i].b);
     std::map<std::size_t, std::vector<double>> ts;
     for (const auto& c : cr) {
-      ts[c.a].push_back(c.ta);
-      ts[c.b].push_back(c.tb);
+      if (touched.count(c.a)) ts[c.a].push_back(c.ta);
+      if (touched.count(c.b)) ts[c.b].push_back(c.tb);
     }
     for (auto& [k, v] : ts) {
       std::sort(v.begin(), v.end());
@@ -573,11 +580,12 @@ Instance generate_D(Rng& rng, const RandomParams& p) {
       for (std::size_t i = 1; i < v.size(); ++i)
         if (v[i] - v[i - 1] < min_gap_t) return false;
     }
-    for (std::size_t i = 0; i < cr.size(); ++i)
-      for (std::size_t j = i + 1; j < cr.size(); ++j)
+    for (std::size_t i = first; i < cr.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
         if (dnorm(to_d(isub(cr[i].S, cr[j].S))) < min_dist) return false;
     return true;
   };
+  const double len_scale = N > 2000 ? std::sqrt(2000 / N) : 1.0;
   std::size_t attempts = 0, since_progress = 0;
   for (;;) {
     if (++attempts > 200 * std::size_t(N) + 5000) budget_exhausted("D");
@@ -657,7 +665,11 @@ Instance generate_D(Rng& rng, const RandomParams& p) {
       for (const auto& q : src) shape.push_back(q + off + along);
     } else {
       // Shorter curves (fewer crossings) as the piece count nears the target.
-      const double len = (double(P) < 0.6 * N ? rng.uniform(0.15, 0.5) : rng.uniform(0.05, 0.3)) * L;
+      // Beyond 2,000 pieces lengths shrink with 1/sqrt(N), so that a new curve
+      // meets about as many others as at 2,000: otherwise nearly every long
+      // candidate violates the crossing spacing and generation time explodes
+      // (measured: 8,000 pieces took 72 s, almost all in rejected candidates).
+      const double len = (double(P) < 0.6 * N ? rng.uniform(0.15, 0.5) : rng.uniform(0.05, 0.3)) * L * len_scale;
       const DPt ctr{rng.uniform(0.2, 0.8) * L, rng.uniform(0.2, 0.8) * L};
       const DPt dir = unit_dir(rng.uniform(0, 2 * kPi));
       shape = chord_curve(rng, ctr - (0.5 * len) * dir, ctr + (0.5 * len) * dir, n, random_shape(rng, 0.1));
@@ -686,7 +698,7 @@ Instance generate_D(Rng& rng, const RandomParams& p) {
       }
       for (const auto& [tj, tc] : ts) cand.push_back({j, id, tj, tc, snap(heval(hb[j], tj, nullptr))});
     }
-    if (!ok || !params_ok(cand)) continue;
+    if (!ok || !params_ok(cand, xs.size())) continue;
     const std::size_t newP = P + 1 + 2 * (cand.size() - xs.size());
     if (double(newP) > 1.1 * N) continue;
     base.push_back(std::move(c));
