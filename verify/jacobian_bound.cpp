@@ -153,6 +153,110 @@ bool poly_coefficients_filtered(const Tables& T, const Vec2<Rational>* p, std::v
   return true;
 }
 
+/// Second filter stage, for elements too small or too thin for doubles (e.g.
+/// deep in a 1e-30 degree corner, BG Fig. 19): fixed-point integers relative
+/// to the element's own size, with a rigorous error bound, and no gcd (the
+/// exact path's cost is mostly the canonicalisation of huge fractions).
+/// Each coordinate x becomes X = floor(x 2^k); a difference of two is then
+/// (x' - x) 2^k - delta with |delta| < 1, so with D = DX, E = DY of the two
+/// difference vectors, |cross_exact 2^2k - cross(D, E)| < |D.x| + |E.y| + |D.y|
+/// + |E.x| + 2, summed with the (positive integer) pair weights. k is set
+/// `bits` above the element's size. Returns +1 if every coefficient is
+/// certainly > 0 (lower bound in *lb), -1 if a corner coefficient is certainly
+/// < 0, 0 if undecided at this precision.
+int poly_coefficients_fixed_point(const Tables& T, const Vec2<Rational>* p, long bits, double* lb) {
+  const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
+  // Element scale: the largest coordinate difference, located with a coarse
+  // pass (64 bits below the largest coordinate) and refined if it is tiny.
+  long emax = -100000;
+  for (std::size_t q = 0; q < Nn; ++q)
+    for (const Rational* v : {&p[q].x, &p[q].y})
+      if (sgn(*v) != 0)
+        emax = std::max(emax, long(mpz_sizeinbase(v->get_num_mpz_t(), 2)) - long(mpz_sizeinbase(v->get_den_mpz_t(), 2)) + 1);
+  if (emax == -100000) return 0;  // all zero: degenerate
+  thread_local std::vector<mpz_class> X, Y;
+  X.resize(Nn);
+  Y.resize(Nn);
+  auto scale_all = [&](long k) {
+    for (std::size_t q = 0; q < Nn; ++q) {
+      for (int c = 0; c < 2; ++c) {
+        const Rational& v = c == 0 ? p[q].x : p[q].y;
+        mpz_class& out = c == 0 ? X[q] : Y[q];
+        mpz_class num = v.get_num();
+        if (k >= 0) mpz_mul_2exp(num.get_mpz_t(), num.get_mpz_t(), mp_bitcnt_t(k));
+        mpz_class den = v.get_den();
+        if (k < 0) mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), mp_bitcnt_t(-k));
+        mpz_fdiv_q(out.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+      }
+    }
+  };
+  // Differences of dbits bits at resolution 2^-k: rescale until they have
+  // at least `bits` bits (an element below the resolution shows dbits = 0
+  // and needs more than one step; a net of coincident points never gets there).
+  long k = 64 - emax;
+  for (int round = 0;; ++round) {
+    scale_all(k);
+    long dbits = 0;
+    mpz_class d;
+    for (std::size_t q = 1; q < Nn; ++q) {
+      d = X[q] - X[0];
+      dbits = std::max(dbits, long(mpz_sizeinbase(d.get_mpz_t(), 2)) - (sgn(d) == 0));
+      d = Y[q] - Y[0];
+      dbits = std::max(dbits, long(mpz_sizeinbase(d.get_mpz_t(), 2)) - (sgn(d) == 0));
+    }
+    if (dbits >= bits) break;
+    if (round == 4) return 0;
+    k += bits - dbits;
+  }
+  thread_local std::vector<mpz_class> dux, duy, dvx, dvy, S, E;
+  dux.resize(N1); duy.resize(N1); dvx.resize(N1); dvy.resize(N1);
+  for (std::size_t a = 0; a < N1; ++a) {
+    dux[a] = X[T.up[a][1]] - X[T.up[a][0]];
+    duy[a] = Y[T.up[a][1]] - Y[T.up[a][0]];
+    dvx[a] = X[T.up[a][2]] - X[T.up[a][0]];
+    dvy[a] = Y[T.up[a][2]] - Y[T.up[a][0]];
+  }
+  S.assign(T.sm.idx.size(), mpz_class(0));
+  E.assign(T.sm.idx.size(), mpz_class(0));
+  mpz_class cr, err, t;
+  for (std::size_t a = 0; a < N1; ++a)
+    for (std::size_t b = 0; b < N1; ++b) {
+      const mpz_class& w = T.pair_w[a * N1 + b];
+      const std::size_t g = T.pair_g[a * N1 + b];
+      cr = dux[a] * dvy[b];
+      mpz_submul(cr.get_mpz_t(), duy[a].get_mpz_t(), dvx[b].get_mpz_t());
+      mpz_addmul(S[g].get_mpz_t(), w.get_mpz_t(), cr.get_mpz_t());
+      err = abs(dux[a]);
+      t = abs(dvy[b]); err += t;
+      t = abs(duy[a]); err += t;
+      t = abs(dvx[b]); err += t;
+      err += 2;
+      mpz_addmul(E[g].get_mpz_t(), w.get_mpz_t(), err.get_mpz_t());
+    }
+  bool all_positive = true;
+  for (std::size_t g = 0; g < S.size(); ++g)
+    if (!(S[g] > E[g])) { all_positive = false; break; }
+  if (all_positive) {
+    // c_g = scale_m[g] * (sum) / 2^2k >= scale_m[g] * (S - E) / 2^2k.
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t g = 0; g < S.size(); ++g) {
+      Rational v(mpz_class(S[g] - E[g]));
+      if (2 * k >= 0) mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(2 * k));
+      else mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-2 * k));
+      v *= T.scale_m[g];
+      m = std::min(m, enclose(v).inf());
+    }
+    *lb = m;
+    return +1;
+  }
+  const int m = T.sm.d;
+  for (const std::size_t g : {T.sm.at(m, 0), T.sm.at(0, m), T.sm.at(0, 0)}) {
+    mpz_class neg = -S[g];
+    if (neg > E[g]) return -1;
+  }
+  return 0;
+}
+
 // --- rational coefficients (homogeneous, degree 3n-3) --------------------
 
 std::vector<Rational> rational_coefficients(const Tables& T, const Vec2<Rational>* p, const Rational* w) {
@@ -353,6 +457,22 @@ ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const Jac
       r.status = ElementStatus::certified_regular;
       r.lower_bound = lb;
       return r;
+    }
+  }
+  if (opt.use_filter && !rational) {
+    // Second stage: fixed point relative to the element's size, 128 then
+    // 512 bits (enough for the slivers of a 1e-30 degree corner).
+    for (const long bits : {128L, 512L}) {
+      double lb = 0;
+      const int sign = poly_coefficients_fixed_point(T, p, bits, &lb);
+      if (sign > 0) {
+        if (stats) ++stats->fixed_point_certified;
+        ElementBound r;
+        r.status = ElementStatus::certified_regular;
+        r.lower_bound = lb;
+        return r;
+      }
+      if (sign < 0) break;  // a negative corner: let the exact path say so, with its bound
     }
   }
   if (stats) ++stats->exact_fallbacks;

@@ -27,7 +27,11 @@
 // Fast path: the coefficients are first enclosed in interval arithmetic
 // (CGAL::Interval_nt, directed rounding) from intervals enclosing the control
 // points; if every enclosure is > 0 the element is certified regular without
-// any exact arithmetic. Otherwise the exact coefficients are computed.
+// any exact arithmetic. Second stage (polynomial): the same coefficients in
+// fixed-point integers relative to the element's own size with a rigorous
+// error bound (no gcd: certifies tiny and thin elements, e.g. in a 1e-30
+// degree corner, where doubles cannot). Otherwise the exact coefficients are
+// computed.
 #pragma once
 
 #include <cstdint>
@@ -52,10 +56,12 @@ struct JacobianBoundOptions {
 struct JacobianStats {
   std::size_t filter_calls = 0;
   std::size_t filter_certified = 0;   ///< elements decided by the filter alone
+  std::size_t fixed_point_certified = 0;  ///< elements certified by the fixed-point stage (tiny or thin elements)
   std::size_t exact_fallbacks = 0;    ///< elements whose exact coefficients were computed
   std::size_t subdivisions = 0;
   void operator+=(const JacobianStats& o) {
     filter_calls += o.filter_calls; filter_certified += o.filter_certified;
+    fixed_point_certified += o.fixed_point_certified;
     exact_fallbacks += o.exact_fallbacks; subdivisions += o.subdivisions;
   }
 };

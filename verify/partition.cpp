@@ -115,6 +115,10 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
   // Boundary half-edges: used by one triangle only; interior: two, opposite.
   struct Half { std::int64_t t; int e; std::int64_t from, to; };
   std::vector<Half> boundary;
+  // Interior edges whose two sides carry the same curve (reversed) contribute
+  // exactly opposite integrals of x dy to the area sum: they are skipped there
+  // (the exact integrals of huge rationals are the cost of that sum).
+  std::vector<char> cancels(3 * mesh.triangles.size(), 0);
   const EdgeMap em = build_edge_map(mesh);
   for (const auto& [key, uses] : em) {
     if (uses.size() > 2) {
@@ -122,10 +126,18 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
                                      std::to_string(uses.size()) + " triangles",
             uses[0].triangle);
     } else if (uses.size() == 2) {
-      if (uses[0].forward == uses[1].forward)
+      if (uses[0].forward == uses[1].forward) {
         r.add("inconsistent_orientation", "triangles " + std::to_string(uses[0].triangle) + " and " +
                                               std::to_string(uses[1].triangle) + " traverse their shared edge the same way",
               uses[0].triangle);
+      } else {
+        const auto& p0 = epos[uses[0].edge];
+        const auto& p1 = epos[uses[1].edge];
+        const std::size_t b0 = std::size_t(uses[0].triangle) * per, b1 = std::size_t(uses[1].triangle) * per;
+        bool same = true;
+        for (int k = 0; k <= n && same; ++k) same = mesh.control_points[b0 + p0[k]] == mesh.control_points[b1 + p1[n - k]];
+        if (same) cancels[3 * std::size_t(uses[0].triangle) + uses[0].edge] = cancels[3 * std::size_t(uses[1].triangle) + uses[1].edge] = 1;
+      }
     } else {
       auto [u, v] = edge_vertices(mesh.triangles[uses[0].triangle], uses[0].edge);
       boundary.push_back({uses[0].triangle, uses[0].edge, u, v});
@@ -337,7 +349,8 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
     std::vector<Rational> terms;
     terms.reserve(3 * mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      for (int e = 0; e < 3; ++e) terms.push_back(integral_x_dy(edge_poly(t, e)));
+      for (int e = 0; e < 3; ++e)
+        if (!cancels[3 * t + e]) terms.push_back(integral_x_dy(edge_poly(t, e)));
     const Rational sum = balanced_sum(std::move(terms));
     fig.element_area_sum = sum;
     fig.domain_area = domain;

@@ -24,7 +24,9 @@
 //  * polynomial meshes: the exact element areas (the integral of det J, computed
 //    as the boundary integral of x dy, BG Sec. 3 / Green) sum to the exact
 //    domain area: the rectangle, or sum over boundary loops of (-1)^depth |area|
-//    with loop areas from the input curves' Bernstein integrals. Rational
+//    with loop areas from the input curves' Bernstein integrals (an interior
+//    edge whose two sides are the same curve adds exactly opposite integrals
+//    and is left out of the sum, which is exact either way). Rational
 //    elements have no rational area, so this cross-check is not applicable
 //    there (the certificate above does not need it).
 //  * rounded conformance mode (meshes in doubles, see conformance.hpp): the

@@ -77,9 +77,10 @@ std::string VerifyReport::summary() const {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "  elements: %zu regular, %zu irregular, %zu undecided; min det J lower bound %.6g\n"
-                "  det J filter: %zu calls, %zu certified by the filter, %zu exact fallbacks, %zu subdivisions\n",
+                "  det J filter: %zu calls, %zu certified by the double filter, %zu by the fixed-point stage, "
+                "%zu exact fallbacks, %zu subdivisions\n",
                 regular, irregular, undecided, min_lower_bound, jacobian.filter_calls, jacobian.filter_certified,
-                jacobian.exact_fallbacks, jacobian.subdivisions);
+                jacobian.fixed_point_certified, jacobian.exact_fallbacks, jacobian.subdivisions);
   s += buf;
   if (quality_computed) {
     std::snprintf(buf, sizeof buf, "  degenerate in double: %zu elements\n", degenerate_in_double);
@@ -111,6 +112,7 @@ std::string VerifyReport::to_json() const {
                  {"undecided", undecided}};
   j["det_jacobian"] = {{"filter_calls", jacobian.filter_calls},
                        {"filter_certified", jacobian.filter_certified},
+                       {"fixed_point_certified", jacobian.fixed_point_certified},
                        {"exact_fallbacks", jacobian.exact_fallbacks},
                        {"subdivisions", jacobian.subdivisions},
                        {"min_lower_bound", num(min_lower_bound)}};

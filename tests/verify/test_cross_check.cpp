@@ -3,6 +3,7 @@
 // certification agrees with sampling wherever sampling has a clear margin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "test_util.hpp"
@@ -60,4 +61,53 @@ TEST(CrossCheck, RandomElementsDegrees1To8) {
   EXPECT_GT(agree_irregular, 20u);
   std::printf("cross-check: %zu regular, %zu irregular agree; %zu without a clear margin\n", agree_regular,
               agree_irregular, no_margin);
+}
+
+// The fixed-point stage (jacobian_bound.hpp) on elements the double filter
+// cannot see: the random nets above shrunk by 2^-100 (and for thin ones also
+// squashed by 2^-60 in y) and moved to (1/3, 2/3), where they lie far below
+// one ulp. Its verdict must match the exact path (filter off) and its lower
+// bound must not exceed the exact minimum coefficient.
+TEST(CrossCheck, FixedPointStageAgreesWithExactOnTinyAndThinElements) {
+  std::mt19937 rng(77);
+  std::size_t by_fixed_point = 0, irregular = 0;
+  for (int n = 1; n <= 6; ++n)
+    for (int trial = 0; trial < 12; ++trial) {
+      const int amp = trial % 3 == 0 ? 1 : (trial % 3 == 1 ? 4 : 24);
+      std::uniform_int_distribution<int> d(-amp, amp);
+      const Rational tiny = Rational(1) / Rational(mpz_class(1) << 100);
+      const Rational squash = trial % 2 ? Rational(1) / Rational(mpz_class(1) << 60) : Rational(1);
+      Mesh<Rational> m;
+      m.degree = n;
+      m.triangles = {{0, 1, 2}};
+      for (int i = n; i >= 0; --i)
+        for (int j = n - i; j >= 0; --j) {
+          const int k = n - i - j;
+          const Rational x = Rational(2 * j + k, 2 * n) + Rational(d(rng), 16 * n);
+          const Rational y = Rational(k, n) + Rational(d(rng), 16 * n);
+          m.control_points.push_back({Rational(1, 3) + tiny * x, Rational(2, 3) + tiny * squash * y});
+        }
+      JacobianStats st;
+      const ElementBound b = jacobian_bound(m, 0, {}, &st);
+      JacobianBoundOptions exact_only;
+      exact_only.use_filter = false;
+      const ElementBound e = jacobian_bound(m, 0, exact_only);
+      SCOPED_TRACE("degree " + std::to_string(n) + " trial " + std::to_string(trial));
+      EXPECT_EQ(st.filter_certified, 0u);  // below one ulp: doubles see a point
+      ASSERT_EQ(b.status == ElementStatus::certified_regular, e.status == ElementStatus::certified_regular);
+      if (st.fixed_point_certified) {
+        ++by_fixed_point;
+        EXPECT_EQ(st.exact_fallbacks, 0u);
+        const std::vector<Rational> coeffs = det_coefficients(m, 0);
+        const Rational exact_min = *std::min_element(coeffs.begin(), coeffs.end());
+        EXPECT_GT(b.lower_bound, 0);
+        EXPECT_LE(Rational(b.lower_bound), exact_min);
+      }
+      if (e.status == ElementStatus::certified_irregular) {
+        ++irregular;
+        EXPECT_EQ(b.status, e.status);
+      }
+    }
+  EXPECT_GT(by_fixed_point, 20u);
+  EXPECT_GT(irregular, 5u);
 }
