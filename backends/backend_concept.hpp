@@ -13,6 +13,9 @@
 //   static FT norm(const Vec2<FT>&)            the norm of Sec. 3.7 (1-norm: rational)
 //   static FT between(const FT& a, const FT& b)   some number strictly inside (a, b), a < b
 //   static std::pair<double,double> to_interval(const FT&)   an enclosing double interval
+//   static bool resolves(double height, double magnitude)   can envelopes of that height,
+//                                  among coordinates of that size, still be separated
+//                                  by bisection (always for exact constructions)
 // the one construction that relates FT to the exact input, the sub-curves of
 // Sec. 3.2 (each piece is the input curve restricted to its interval):
 //   typename B::CurveCompanion     what the backend keeps beside a piece's FT
@@ -59,6 +62,7 @@ concept Backend = requires(const typename B::FT& a, const Vec2<typename B::FT>& 
   { B::sign_dot(u, u) } -> std::same_as<int>;
   { B::orientation(u, u, u) } -> std::same_as<int>;
   { B::compare(a, a) } -> std::same_as<int>;
+  { B::resolves(0.0, 0.0) } -> std::same_as<bool>;
   { B::curve_points(exact, cc) } -> std::same_as<Poly<typename B::FT>>;
   { B::bisect_curve(c, cc, cc, cc) } -> std::same_as<std::pair<Poly<typename B::FT>, Poly<typename B::FT>>>;
 };

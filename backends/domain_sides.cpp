@@ -105,11 +105,17 @@ DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rati
   };
   if (boundary.empty()) return give_up("closed domain requested but there are no boundary curves", -1);
   for (const auto& [p, inc] : at)
-    if (inc.size() != 2)
+    if (inc.size() != 2) {
+      const std::string where = "(" + std::to_string(p.x.get_d()) + ", " + std::to_string(p.y.get_d()) + ")";
+      if (inc.size() % 2 == 0)
+        return give_up(std::to_string(inc.size()) + " boundary curve ends meet at " + where +
+                           ": boundary loops touch there (a pinched domain), which a closed domain cannot have "
+                           "(mark the curves interface, or use --domain bbox)",
+                       long(inc.front().first));
       return give_up("boundary curves do not form closed loops: " + std::to_string(inc.size()) +
-                         " boundary curve ends meet at (" + std::to_string(p.x.get_d()) + ", " +
-                         std::to_string(p.y.get_d()) + ")",
+                         " boundary curve end" + (inc.size() == 1 ? "" : "s") + " at " + where,
                      long(inc.front().first));
+    }
   // Trace loops.
   std::vector<int> loop_of(curves.size(), -1), orient(curves.size(), 0);
   std::vector<std::vector<std::size_t>> loops;

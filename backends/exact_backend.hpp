@@ -28,6 +28,9 @@ struct ExactBackend {
   /// later constructions cheap.
   static FT between(const FT& a, const FT& b) { return simplest_between(a, b); }
 
+  /// Exact constructions resolve any envelope height.
+  static bool resolves(double, double) { return true; }
+
   /// Sub-curves are exact: nothing to keep beside the control points.
   struct CurveCompanion {};
   static Poly<FT> curve_points(const Poly<Rational>& exact, CurveCompanion&) { return exact; }

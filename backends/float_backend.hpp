@@ -37,6 +37,12 @@ struct FloatBackend {
   /// in degenerate cases, which the self-check then reports).
   static FT between(const FT& a, const FT& b) { return 0.5 * a + 0.5 * b; }
 
+  /// Whether an envelope of height `height`, whose points have coordinates
+  /// along its normal of magnitude up to `magnitude`, is above the resolution
+  /// of doubles: 2^-46 relative, about 64 ulps. Below it, guards are placed at ulp granularity and bisection
+  /// cannot separate envelopes any more (step 2 fails with that reason).
+  static bool resolves(double height, double magnitude) { return height > magnitude * 0x1p-46; }
+
   /// The exact control points of a piece whose doubles are rounded; empty
   /// when the doubles are the exact values (always so on lattice data).
   struct CurveCompanion {

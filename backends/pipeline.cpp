@@ -112,12 +112,38 @@ class Mesher {
   bool step1() {
     current_ = Step::bisect_until_guardable;
     const auto t0 = Clock::now();
+    std::vector<Piece<B>> roots(exact_curves_.size());
+    bool rounded = false;
     for (std::size_t k = 0; k < exact_curves_.size(); ++k) {
-      Piece<B> root;
+      roots[k].c = B::curve_points(exact_curves_[k], roots[k].companion);
+      for (std::size_t i = 0; i < roots[k].c.size() && !rounded; ++i)
+        rounded = B::to_rational(roots[k].c[i].x) != exact_curves_[k][i].x ||
+                  B::to_rational(roots[k].c[i].y) != exact_curves_[k][i].y;
+    }
+    // A backend that rounds the input (float: "p/q" coordinates, crops,
+    // elevated mixed degrees) may round two valid curves into touching ones;
+    // then no bisection separates their envelopes. Check the rounded curves
+    // with the same exact Sec. 3.1 checks and fail at once, naming them.
+    if (rounded && opt_.check_input) {
+      CurveSet r = set_;
+      for (std::size_t k = 0; k < r.curves.size(); ++k) {
+        r.curves[k].poles.clear();
+        for (const auto& p : roots[k].c) r.curves[k].poles.push_back({B::to_rational(p.x), B::to_rational(p.y)});
+        r.curves[k].weights.clear();
+        r.curves[k].t_start = 0;
+        r.curves[k].t_end = 1;
+      }
+      const InputCheckResult chk = check_input_assumptions(r);
+      if (!chk.ok())
+        return fail(Step::bisect_until_guardable,
+                    std::string("rounded to the ") + B::name + " backend's numbers, the input violates BG Sec. 3.1: " +
+                        chk.violations.front().message + " (the exact backend meshes it as given)");
+    }
+    for (std::size_t k = 0; k < exact_curves_.size(); ++k) {
+      Piece<B>& root = roots[k];
       root.curve = k;
       root.s0 = set_.curves[k].t_start;
       root.s1 = set_.curves[k].t_end;
-      root.c = B::curve_points(exact_curves_[k], root.companion);
       root.guard_left = sides_.sides[k].left;
       root.guard_right = sides_.sides[k].right;
       const std::size_t first = pieces_.size();

@@ -21,7 +21,7 @@ struct PipelineOptions {
   DomainMode domain = DomainMode::auto_detect;  ///< overrides the file's mode unless auto
   bool check_input = true;                 ///< run the exact Sec. 3.1 checks first
   SelfCheck self_check = SelfCheck::automatic;
-  int max_depth = 1100;                    ///< bisections of one input curve (a 1e-300 rad corner needs ~1000)
+  int max_depth = 1100;                    ///< depth of a piece below its input curve (a 1e-300 rad corner needs ~1000)
   std::size_t max_pieces = 4'000'000;      ///< total curve pieces, bounds memory
 };
 

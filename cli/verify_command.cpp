@@ -19,7 +19,9 @@ int usage(const char* why) {
   if (why) std::fprintf(stderr, "bguard verify: %s\n", why);
   std::fprintf(stderr,
                "usage: bguard verify MESH.json --curves INPUT.json [--report REPORT.json]\n"
-               "       [--conformance exact|rounded] [--max-subdivisions N] [--no-quality]\n"
+               "       [--conformance exact|rounded] [--domain auto|closed|bbox] [--max-subdivisions N] [--no-quality]\n"
+               "  --domain: the mode the mesh must have (default: the curves file's; pass the\n"
+               "            --domain given to bguard mesh when it overrode the file)\n"
                "  --conformance rounded: curve edges must be the nearest doubles of the input\n"
                "                         curve's restriction (float meshes) instead of exactly it\n"
                "exit codes: 0 certified, 1 invalid or undecided, 2 usage, 3 invalid input file, 5 I/O error\n");
@@ -60,6 +62,13 @@ int run_verify(int argc, char** argv) {
       if (m == "exact") opt.conformance = verify::ConformanceMode::exact;
       else if (m == "rounded") opt.conformance = verify::ConformanceMode::rounded;
       else return usage("--conformance needs exact or rounded");
+    } else if (a == "--domain") {
+      const char* v = value("--domain");
+      const std::string m = v ? v : "";
+      if (m == "auto") opt.domain = DomainMode::auto_detect;
+      else if (m == "closed") opt.domain = DomainMode::closed;
+      else if (m == "bbox") opt.domain = DomainMode::bbox;
+      else return usage("--domain needs auto, closed or bbox");
     } else if (a == "--no-quality") {
       opt.quality = false;
     } else if (!a.empty() && a[0] == '-') {

@@ -1,6 +1,8 @@
 #include "core/curve_io.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/file_io.hpp"
 #include "core/json_number.hpp"
@@ -27,13 +29,37 @@ struct Reader {
 
   Rational coordinate(const json& v, long curve, const std::string& id, const std::string& what) const {
     Rational q = number(v, curve, id, what);
+    // Compared exactly; both the doubles 1e-100 / 1e100 and the exact powers
+    // of ten are inside.
+    static const Rational hi = std::max(rational_from_double(kMaxCoordinate), pow10(100));
+    static const Rational lo = std::min(rational_from_double(kMinNonzeroCoordinate), Rational(1 / pow10(100)));
     if (q != 0) {
-      const double mag = std::fabs(q.get_d());
-      if (!(mag <= kMaxCoordinate) || mag < kMinNonzeroCoordinate)
-        fail(curve, id, what + " = " + rational_to_string(q).substr(0, 40) +
+      const Rational mag = abs(q);
+      if (mag > hi || mag < lo)
+        fail(curve, id, what + " = " + magnitude_text(q) +
                             " is outside the admissible coordinate range (0 or 1e-100 <= |x| <= 1e100)");
     }
     return q;
+  }
+
+  static Rational pow10(unsigned e) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, e);
+    return Rational(p);
+  }
+
+  /// A short decimal approximation of q, also beyond the double range.
+  static std::string magnitude_text(const Rational& q) {
+    const double d = q.get_d();
+    char buf[64];
+    if (std::isfinite(d) && d != 0) {
+      std::snprintf(buf, sizeof buf, "%.6g", d);
+      return buf;
+    }
+    // log10 |q| from the digit counts (within one).
+    const long e = long(mpz_sizeinbase(q.get_num_mpz_t(), 10)) - long(mpz_sizeinbase(q.get_den_mpz_t(), 10));
+    std::snprintf(buf, sizeof buf, "%sabout 1e%ld", sgn(q) < 0 ? "-" : "", e);
+    return buf;
   }
 
   Vec2<Rational> point(const json& v, long curve, const std::string& id, const std::string& what) const {

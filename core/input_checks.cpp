@@ -760,11 +760,18 @@ struct PairChecker {
     const double x = (std::max(a.box[0], b.box[0]) + std::min(a.box[2], b.box[2])) / 2;
     const double y = (std::max(a.box[1], b.box[1]) + std::min(a.box[3], b.box[3])) / 2;
     v.where = "near " + point_str(x, y);
-    if (v.curve_a == v.curve_b)
+    // An exhausted budget is not a proof of an intersection: say so.
+    if (!certified)
+      v.message = v.curve_a == v.curve_b
+                      ? curve_name(cx.set, v.curve_a) + " could not be certified free of self-intersections " + v.where
+                      : curve_name(cx.set, v.curve_a) + " and " + curve_name(cx.set, v.curve_b) +
+                            " could not be certified disjoint " + v.where;
+    else if (v.curve_a == v.curve_b)
       v.message = curve_name(cx.set, v.curve_a) + " intersects itself " + v.where;
     else
       v.message = curve_name(cx.set, v.curve_a) + " and " + curve_name(cx.set, v.curve_b) + " intersect " + v.where;
     v.message += extra + " (BG Sec. 3.1 (c))";
+    if (!certified) v.message += "; bguard mesh --no-input-check skips the check, at the user's risk";
     cx.out.push_back(std::move(v));
   }
 

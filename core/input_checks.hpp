@@ -50,7 +50,8 @@ struct InputCheckOptions {
   int shared_endpoint_depth = 2000;
   /// (c) at most this many piece-pair tests per pair of initial pieces (guards
   /// against overlapping curves, where the number of pairs grows geometrically).
-  std::size_t max_pair_tests_per_pair = 200000;
+  /// 2,000,000 certifies two curves 3e-10 apart in about 2 s.
+  std::size_t max_pair_tests_per_pair = 2000000;
 };
 
 struct InputCheckStats {

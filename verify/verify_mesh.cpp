@@ -183,9 +183,11 @@ VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, con
   rep.checks.push_back(check_conformance(mesh, curves, opt.conformance));
   rep.checks.push_back(check_continuity(mesh));
   CheckResult part = check_partition(mesh, curves, &rep.partition, opt.conformance);
-  if (curves.domain != DomainMode::auto_detect && curves.domain != mesh.domain)
-    part.add("domain_mode", std::string("the curves request domain mode ") + to_string(curves.domain) +
-                                " but the mesh is in mode " + to_string(mesh.domain));
+  const DomainMode want = opt.domain != DomainMode::auto_detect ? opt.domain : curves.domain;
+  if (want != DomainMode::auto_detect && want != mesh.domain)
+    part.add("domain_mode", std::string(opt.domain != DomainMode::auto_detect ? "--domain requests" : "the curves request") +
+                                " domain mode " + to_string(want) + " but the mesh is in mode " + to_string(mesh.domain) +
+                                (opt.domain == DomainMode::auto_detect ? " (verify with the --domain the mesh was made with)" : ""));
   rep.checks.push_back(std::move(part));
   if (opt.quality) {
     rep.quality_computed = true;

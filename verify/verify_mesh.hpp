@@ -21,6 +21,9 @@ struct VerifyOptions {
   /// exact: curve edges are the input restrictions; rounded: their nearest
   /// doubles (float meshes, conformance.hpp). The report states the mode.
   ConformanceMode conformance = ConformanceMode::exact;
+  /// The domain mode the mesh must have: auto = the one the curves file
+  /// requests (if any); closed / bbox = as `bguard mesh --domain` overrode it.
+  DomainMode domain = DomainMode::auto_detect;
 };
 
 struct ElementReport {

@@ -37,6 +37,8 @@ TYPED_TEST(FixtureTest, ExpectedCountsAndCertifiedByTheVerifier) {
       EXPECT_FALSE(r.ok);
       EXPECT_EQ(int(r.failed_step), ex["failed_step"].get<int>()) << r.reason;
       EXPECT_FALSE(r.reason.empty());
+      if (ex.contains("reason_contains"))
+        EXPECT_NE(r.reason.find(ex["reason_contains"].get<std::string>()), std::string::npos) << r.reason;
       continue;
     }
     ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;

@@ -160,3 +160,51 @@ TEST_F(MeshCli, SuccessWritesMeshAndStats) {
 }
 
 }  // namespace
+
+// Found by scripts/fuzz_mesh.py (session 2). Each was a wrong or unhelpful
+// answer on a valid or borderline input.
+TEST_F(MeshCli, CoordinateRangeIsExactAndTheMessageShowsTheValue) {
+  // The exact powers of ten 10^-100 and 10^100 are inside the range (the
+  // doubles 1e-100 and 1e100 too); the message shows the value, not digits.
+  const std::string ok = write("pq.json", R"({"format": "bguard-curves", "version": 1, "curves": [{"id": "a",
+    "poles": [["0", "1/10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"],
+              ["10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000", "1"]]}]})");
+  for (const char* backend : {"exact", "float"})
+    EXPECT_EQ(run("mesh " + ok + " -o " + (dir / "pq.mesh.json").string() + " --backend " + backend).code, 0) << backend;
+  expect_rejected("big.json", R"([{"type": "BezierCurve", "poles": [[1e200, 0], [1, 1]]}])", kInvalidInput,
+                  {"pole 0.x = 1e+200 is outside"});
+  expect_rejected("small.json", R"([{"type": "BezierCurve", "poles": [[1e-200, 0], [1, 1]]}])", kInvalidInput,
+                  {"pole 0.x = 1e-200 is outside"});
+}
+
+TEST_F(MeshCli, PinchedClosedDomainIsNamedAsSuch) {
+  // Two triangles of lines sharing the vertex (0, 0): closed loops that touch.
+  expect_rejected("pinched.json", R"({"format": "bguard-curves", "version": 1, "domain": "closed", "curves": [
+    {"id": "a0", "poles": [[0, 0], [1, 1]]}, {"id": "a1", "poles": [[1, 1], [-1, 1]]}, {"id": "a2", "poles": [[-1, 1], [0, 0]]},
+    {"id": "b0", "poles": [[0, 0], [-1, -1]]}, {"id": "b1", "poles": [[-1, -1], [1, -1]]}, {"id": "b2", "poles": [[1, -1], [0, 0]]}]})",
+                  kInvalidInput, {"4 boundary curve ends meet at", "pinched domain"});
+}
+
+TEST_F(MeshCli, UncertifiableSeparationIsNotCalledAnIntersection) {
+  // The parabola y = x^2 + 1 touches the line y = 1 at its apex: the exact
+  // check can neither certify separation nor exhibit a crossing, and the
+  // message must say exactly that (it used to claim "intersect").
+  expect_rejected("touch.json", R"({"format": "bguard-curves", "version": 1, "curves": [
+    {"id": "A", "poles": [[-1, 2], [0, 0], [1, 2]]}, {"id": "B", "poles": [[-1, 1], [1, 1]]}]})",
+                  kInvalidInput, {"curve 0 (id \"A\") and curve 1 (id \"B\") could not be certified disjoint", "--no-input-check"});
+}
+
+TEST_F(MeshCli, VerifyAcceptsTheDomainOverrideOfMesh) {
+  // A closed-domain file meshed with --domain bbox: verify needs the same --domain.
+  const std::string in = write("closed.json", R"({"format": "bguard-curves", "version": 1, "domain": "closed", "curves": [
+    {"id": "b", "poles": [[0, 0], [2, 0]]}, {"id": "r", "poles": [[2, 0], [1, 2]]}, {"id": "l", "poles": [[1, 2], [0, 0]]}]})");
+  const std::string out = (dir / "bbox.mesh.json").string();
+  ASSERT_EQ(run("mesh " + in + " -o " + out + " --domain bbox").code, 0);
+  const CliRun plain = run("verify " + out + " --curves " + in);
+  EXPECT_EQ(plain.code, 1) << plain.output;
+  EXPECT_NE(plain.output.find("domain_mode"), std::string::npos) << plain.output;
+  EXPECT_NE(plain.output.find("--domain"), std::string::npos) << plain.output;
+  const CliRun same = run("verify " + out + " --curves " + in + " --domain bbox");
+  EXPECT_EQ(same.code, 0) << same.output;
+  EXPECT_EQ(run("verify " + out + " --curves " + in + " --domain sideways").code, kUsage);
+}

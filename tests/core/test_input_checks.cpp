@@ -348,3 +348,15 @@ TEST(InputChecks, SymmetricLoopIsCertifiedSelfIntersection) {
   EXPECT_EQ(r.violations[0].curve_b, 0);
   EXPECT_TRUE(r.violations[0].certified);
 }
+
+TEST(InputChecks, ParallelCurvesFarBelowTheirLengthApartAreCertifiedDisjoint) {
+  // Found by scripts/fuzz_mesh.py: a quadratic and its copy shifted up by
+  // 3e-10 exactly. Certifying separation needs ~10^5 piece pairs per pair;
+  // the old budget (2 * 10^5) called them intersecting.
+  const Q e(3, 10000000000);
+  const Vec2<Q> s(Q(0), e);
+  const auto r = check_input_assumptions(make({{{P(0, 0), P(0.5, -0.25), P(1, 0.25)}},
+                                               {{P(0, 0) + s, P(0.5, -0.25) + s, P(1, 0.25) + s}}}));
+  EXPECT_TRUE(r.ok()) << dump(r);
+  EXPECT_GT(r.stats.pair_tests, 200000u);
+}
