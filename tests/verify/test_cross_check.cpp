@@ -12,25 +12,36 @@ using namespace bguard;
 using namespace bguard::verify;
 using bguard::verify::test::det_at;
 
+namespace {
+/// One element of degree n: the affine positions of an equilateral-ish
+/// reference, each coordinate perturbed by up to amp / (16 n) (small amp:
+/// regular elements, large: irregular ones), then mapped by (x, y) ->
+/// (ox + s x, oy + s sy y).
+Mesh<Rational> random_element(int n, int amp, std::mt19937& rng, const Rational& ox = 0, const Rational& oy = 0,
+                              const Rational& s = 1, const Rational& sy = 1) {
+  std::uniform_int_distribution<int> d(-amp, amp);
+  Mesh<Rational> m;
+  m.degree = n;
+  m.triangles = {{0, 1, 2}};
+  for (int i = n; i >= 0; --i)
+    for (int j = n - i; j >= 0; --j) {
+      const int k = n - i - j;
+      const Rational x = Rational(2 * j + k, 2 * n) + Rational(d(rng), 16 * n);
+      const Rational y = Rational(k, n) + Rational(d(rng), 16 * n);
+      m.control_points.push_back({ox + s * x, oy + s * sy * y});
+    }
+  return m;
+}
+}  // namespace
+
 TEST(CrossCheck, RandomElementsDegrees1To8) {
   std::mt19937 rng(20240601);
   std::size_t agree_regular = 0, agree_irregular = 0, no_margin = 0;
   for (int n = 1; n <= 8; ++n) {
     const int samples = n <= 4 ? 10 : 6;  // grid resolution; det J sampled exactly
     for (int trial = 0; trial < 24; ++trial) {
-      // Affine positions of the equilateral-ish reference, perturbed: small
-      // perturbations give regular elements, large ones irregular ones.
       const int amp = trial % 3 == 0 ? 1 : (trial % 3 == 1 ? 4 : 24);
-      std::uniform_int_distribution<int> d(-amp, amp);
-      Mesh<Rational> m;
-      m.degree = n;
-      m.triangles = {{0, 1, 2}};
-      for (int i = n; i >= 0; --i)
-        for (int j = n - i; j >= 0; --j) {
-          const int k = n - i - j;
-          m.control_points.push_back({Rational(2 * j + k, 2 * n) + Rational(d(rng), 16 * n),
-                                      Rational(k, n) + Rational(d(rng), 16 * n)});
-        }
+      const Mesh<Rational> m = random_element(n, amp, rng);
       const ElementBound b = jacobian_bound(m, 0);
       Rational smin, smax;
       bool first = true;
@@ -74,19 +85,9 @@ TEST(CrossCheck, FixedPointStageAgreesWithExactOnTinyAndThinElements) {
   for (int n = 1; n <= 6; ++n)
     for (int trial = 0; trial < 12; ++trial) {
       const int amp = trial % 3 == 0 ? 1 : (trial % 3 == 1 ? 4 : 24);
-      std::uniform_int_distribution<int> d(-amp, amp);
       const Rational tiny = Rational(1) / Rational(mpz_class(1) << 100);
       const Rational squash = trial % 2 ? Rational(1) / Rational(mpz_class(1) << 60) : Rational(1);
-      Mesh<Rational> m;
-      m.degree = n;
-      m.triangles = {{0, 1, 2}};
-      for (int i = n; i >= 0; --i)
-        for (int j = n - i; j >= 0; --j) {
-          const int k = n - i - j;
-          const Rational x = Rational(2 * j + k, 2 * n) + Rational(d(rng), 16 * n);
-          const Rational y = Rational(k, n) + Rational(d(rng), 16 * n);
-          m.control_points.push_back({Rational(1, 3) + tiny * x, Rational(2, 3) + tiny * squash * y});
-        }
+      const Mesh<Rational> m = random_element(n, amp, rng, Rational(1, 3), Rational(2, 3), tiny, squash);
       JacobianStats st;
       const ElementBound b = jacobian_bound(m, 0, {}, &st);
       JacobianBoundOptions exact_only;
