@@ -32,6 +32,14 @@ struct Piece {
   Envelope<FT> envelope{};   ///< [p_0, o_r, p_n, o_l], one-sided: the unguarded corner is x of that side
   EnvelopeIntervals envelope_iv{};  ///< the envelope in enclosing double intervals (filter)
   Box2 box{};
+
+  // Moves declared noexcept (see core/vec2.hpp) so that growing a vector of
+  // pieces moves them instead of copying every exact number.
+  Piece() = default;
+  Piece(const Piece&) = default;
+  Piece(Piece&&) noexcept = default;
+  Piece& operator=(const Piece&) = default;
+  Piece& operator=(Piece&&) noexcept = default;
 };
 
 /// Computes guards, envelope and box of a guardable piece. Precondition:

@@ -10,6 +10,7 @@
 #include "backends/net_sectors.hpp"
 #include "backends/resolve_envelope_conflicts.hpp"
 #include "backends/straight_element.hpp"
+#include "core/memory_budget.hpp"
 #include "backends/triangulate_domain.hpp"
 #include "core/input_checks.hpp"
 
@@ -275,6 +276,7 @@ class Mesher {
     const std::size_t m = triangle_point_count(n);
     curved_nets_.resize(guards_.size() * m);
     for (std::size_t g = 0; g < guards_.size(); ++g) {
+      if (memory_.exceeded()) return fail(Step::curved_elements, memory_.reason());
       const GuardTri& gt = guards_[g];
       const Piece<B>& p = pieces_[gt.piece];
       V* net = &curved_nets_[g * m];
@@ -311,6 +313,7 @@ class Mesher {
     const std::size_t m = triangle_point_count(n);
     straight_nets_.resize(straight_.size() * m);
     for (std::size_t s = 0; s < straight_.size(); ++s) {
+      if (memory_.exceeded()) return fail(Step::straight_elements, memory_.reason());
       auto& f = straight_[s];
       // Rotate so that the guard edge, if any, is (a, b).
       for (int r = 0; r < 3; ++r) {
@@ -383,6 +386,7 @@ class Mesher {
 
   const CurveSet& set_;
   const PipelineOptions& opt_;
+  MemoryBudget memory_{opt_.max_memory};
   Step current_ = Step::input;  ///< the step running, for failures raised as exceptions
   PipelineResult<FT> res_;
   int degree_ = 1;

@@ -23,6 +23,7 @@ struct PipelineOptions {
   SelfCheck self_check = SelfCheck::automatic;
   int max_depth = 1100;                    ///< depth of a piece below its input curve (a 1e-300 rad corner needs ~1000)
   std::size_t max_pieces = 4'000'000;      ///< total curve pieces, bounds memory
+  std::size_t max_memory = 0;              ///< resident bytes (core/memory_budget.hpp); 0 = the default
 };
 
 /// Which step failed. 0 means the input (format or Sec. 3.1 assumptions).

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "backends/piece.hpp"
+#include "core/memory_budget.hpp"
 #include "backends/pipeline_types.hpp"
 
 namespace bguard {
@@ -44,7 +45,9 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const type
   for (std::size_t i = 0; i < pieces.size(); ++i) queue.push_back(i);
   std::vector<Entry> hits;
 
+  MemoryBudget memory(opt.max_memory);
   auto bisect_at = [&](std::size_t k) -> std::string {
+    if (memory.exceeded()) return memory.reason();
     if (pieces[k].depth >= opt.max_depth)
       return "curve " + std::to_string(pieces[k].curve) + ": envelope conflicts not resolved after " +
              std::to_string(pieces[k].depth) + " bisections (budget max_depth)";

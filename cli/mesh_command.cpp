@@ -1,6 +1,6 @@
 // bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]
 //             [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]
-//             [--self-check auto|always|never]
+//             [--self-check auto|always|never] [--max-memory SIZE]
 #include <cstdio>
 #include <chrono>
 #include <cstring>
@@ -14,6 +14,7 @@
 #include "backends/stats_json.hpp"
 #include "core/curve_io.hpp"
 #include "core/mesh_io.hpp"
+#include "harness/driver.hpp"
 
 namespace bguard::cli {
 
@@ -24,7 +25,9 @@ int usage_error(const std::string& why) {
                "bguard mesh: %s\n"
                "usage: bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]\n"
                "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n"
-               "                  [--self-check auto|always|never]\n",
+               "                  [--self-check auto|always|never] [--max-memory SIZE]\n"
+               "  --max-memory: resident-memory budget, e.g. 4G or 512M (default: 3/4 of the\n"
+               "                machine's memory); exceeding it fails the running step (exit 4)\n",
                why.c_str());
   return kExitUsage;
 }
@@ -39,7 +42,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
   if (r.ok) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      write_file_atomically(out, mesh_to_json(r.mesh, meta));
+      write_mesh(out, r.mesh, meta);
     } catch (const IoError& e) {
       std::fprintf(stderr, "bguard mesh: %s\n", e.what());
       return kExitIo;
@@ -71,7 +74,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
 }  // namespace
 
 int run_mesh(int argc, char** argv) {
-  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto";
+  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory;
   bool check = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -82,6 +85,7 @@ int run_mesh(int argc, char** argv) {
     else if (a == "--domain") { if (!value(domain)) return usage_error("--domain needs auto|closed|bbox"); }
     else if (a == "--stats") { if (!value(stats)) return usage_error("--stats needs a path"); }
     else if (a == "--no-input-check") check = false;
+    else if (a == "--max-memory") { if (!value(max_memory)) return usage_error("--max-memory needs a size (e.g. 4G)"); }
     else if (a == "--self-check") { if (!value(self_check)) return usage_error("--self-check needs auto|always|never"); }
     else if (a == "-h" || a == "--help") return usage_error("help"), kExitOk;
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
@@ -99,6 +103,11 @@ int run_mesh(int argc, char** argv) {
   else if (domain == "bbox") opt.domain = DomainMode::bbox;
   else return usage_error("--domain must be auto, closed or bbox");
   opt.check_input = check;
+  if (!max_memory.empty()) {
+    const auto m = harness::parse_memory(max_memory);
+    if (!m || *m == 0) return usage_error("--max-memory must be a size such as 4G or 512M (a plain number is MiB), got '" + max_memory + "'");
+    opt.max_memory = std::size_t(*m);
+  }
   if (self_check == "auto") opt.self_check = SelfCheck::automatic;
   else if (self_check == "always") opt.self_check = SelfCheck::always;
   else if (self_check == "never") opt.self_check = SelfCheck::never;

@@ -1,5 +1,7 @@
 #include "core/mesh_io.hpp"
 
+#include <functional>
+
 #include "core/file_io.hpp"
 #include "core/json_number.hpp"
 
@@ -21,10 +23,11 @@ void put_point(std::string& out, const Vec2<FT>& p) {
   out += ']';
 }
 
+/// Appends the JSON text to `out`; at element boundaries calls `flush(out)`,
+/// which may write `out` somewhere and clear it (streamed output).
 template <class FT>
-std::string to_json(const Mesh<FT>& m, const std::string& meta, const char* numbers) {
-  std::string out;
-  out.reserve(64 + m.control_points.size() * 48);
+void to_json(const Mesh<FT>& m, const std::string& meta, const char* numbers, std::string& out,
+             const std::function<void(std::string&)>& flush) {
   out += "{\"format\": \"bguard-mesh\", \"version\": 1, \"degree\": " + std::to_string(m.degree);
   out += ",\n \"numbers\": \"";
   out += numbers;
@@ -44,6 +47,7 @@ std::string to_json(const Mesh<FT>& m, const std::string& meta, const char* numb
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     out += i ? ",\n  " : "\n  ";
     put_point(out, m.vertices[i]);
+    flush(out);
   }
   out += "],\n \"triangles\": [";
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
@@ -60,6 +64,7 @@ std::string to_json(const Mesh<FT>& m, const std::string& meta, const char* numb
       put_point(out, m.control_points[t * per + i]);
     }
     out += ']';
+    flush(out);
   }
   out += ']';
   if (!m.weights.empty()) {
@@ -71,6 +76,7 @@ std::string to_json(const Mesh<FT>& m, const std::string& meta, const char* numb
         put(out, m.weights[t * per + i]);
       }
       out += ']';
+      flush(out);
     }
     out += ']';
   }
@@ -93,9 +99,33 @@ std::string to_json(const Mesh<FT>& m, const std::string& meta, const char* numb
     out += ", \"t1\": ";
     append_number(out, c.t1, doubles);
     out += '}';
+    flush(out);
   }
   out += "]}\n";
+}
+
+template <class FT>
+std::string to_json_string(const Mesh<FT>& m, const std::string& meta, const char* numbers) {
+  std::string out;
+  out.reserve(64 + m.control_points.size() * 48);
+  to_json(m, meta, numbers, out, [](std::string&) {});
   return out;
+}
+
+template <class FT>
+void write_mesh_streamed(const std::string& path, const Mesh<FT>& m, const std::string& meta, const char* numbers) {
+  write_file_atomically(path, [&](std::ostream& os) {
+    std::string buf;
+    buf.reserve(std::size_t(1) << 21);
+    auto flush = [&](std::string& b) {
+      if (b.size() < (std::size_t(1) << 20)) return;
+      os.write(b.data(), std::streamsize(b.size()));
+      if (!os) throw IoError(path + ": write failed");
+      b.clear();
+    };
+    to_json(m, meta, numbers, buf, flush);
+    os.write(buf.data(), std::streamsize(buf.size()));
+  });
 }
 
 struct MeshReader {
@@ -123,8 +153,14 @@ struct MeshReader {
 
 }  // namespace
 
-std::string mesh_to_json(const Mesh<Rational>& m, const std::string& meta) { return to_json(m, meta, "exact"); }
-std::string mesh_to_json(const Mesh<double>& m, const std::string& meta) { return to_json(m, meta, "double"); }
+std::string mesh_to_json(const Mesh<Rational>& m, const std::string& meta) { return to_json_string(m, meta, "exact"); }
+std::string mesh_to_json(const Mesh<double>& m, const std::string& meta) { return to_json_string(m, meta, "double"); }
+void write_mesh(const std::string& path, const Mesh<Rational>& m, const std::string& meta) {
+  write_mesh_streamed(path, m, meta, "exact");
+}
+void write_mesh(const std::string& path, const Mesh<double>& m, const std::string& meta) {
+  write_mesh_streamed(path, m, meta, "double");
+}
 
 Mesh<Rational> parse_mesh(const std::string& text, const std::string& source) {
   MeshReader r{source};

@@ -14,6 +14,10 @@ namespace bguard {
 /// (e.g. backend, mu, input file) stored under "meta".
 std::string mesh_to_json(const Mesh<Rational>& m, const std::string& meta = "");
 std::string mesh_to_json(const Mesh<double>& m, const std::string& meta = "");
+/// The same text written to `path` atomically and streamed in 1 MiB chunks
+/// (an exact mesh's text can be several times its size in memory). Throws IoError.
+void write_mesh(const std::string& path, const Mesh<Rational>& m, const std::string& meta = "");
+void write_mesh(const std::string& path, const Mesh<double>& m, const std::string& meta = "");
 
 /// Parses a bguard-mesh v1 document into exact numbers (doubles are taken as
 /// the exact values they denote). Throws InputError naming `source`.

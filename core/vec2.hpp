@@ -13,6 +13,13 @@ struct Vec2 {
   FT x{}, y{};
   Vec2() = default;
   Vec2(FT x_, FT y_) : x(std::move(x_)), y(std::move(y_)) {}
+  // gmpxx does not declare its moves noexcept (they cannot fail: GMP aborts
+  // on allocation failure and mpq_init allocates nothing), so std::vector
+  // would copy every exact point when it grows. Declared noexcept here.
+  Vec2(const Vec2&) = default;
+  Vec2(Vec2&&) noexcept = default;
+  Vec2& operator=(const Vec2&) = default;
+  Vec2& operator=(Vec2&&) noexcept = default;
 
   friend Vec2 operator+(const Vec2& a, const Vec2& b) { return {FT(a.x + b.x), FT(a.y + b.y)}; }
   friend Vec2 operator-(const Vec2& a, const Vec2& b) { return {FT(a.x - b.x), FT(a.y - b.y)}; }

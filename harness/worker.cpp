@@ -152,7 +152,7 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
     try {
       const std::string meta = "{\"backend\": \"" + req.backend + "\", \"mu\": \"" + req.mu + "\", \"input\": " +
                                nlohmann::json(req.file).dump() + "}";
-      write_file_atomically(req.mesh_out, mesh_to_json(res.mesh, meta));
+      write_mesh(req.mesh_out, res.mesh, meta);
       nlohmann::json qj;
       qj["format"] = "bguard-quality";
       qj["min_scaled_jacobian"] = nlohmann::json::array();

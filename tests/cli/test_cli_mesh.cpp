@@ -208,3 +208,18 @@ TEST_F(MeshCli, VerifyAcceptsTheDomainOverrideOfMesh) {
   EXPECT_EQ(same.code, 0) << same.output;
   EXPECT_EQ(run("verify " + out + " --curves " + in + " --domain sideways").code, kUsage);
 }
+
+TEST_F(MeshCli, MemoryBudgetFailsTheRunningStepCleanly) {
+  // Exact constructions of extreme inputs need gigabytes; beyond the budget
+  // the running step fails (exit 4, reason, no output) instead of the OOM
+  // killer or GMP's abort. 1 MiB is below any process: the first check fails.
+  const std::string in = std::string(BGUARD_SOURCE_DIR) + "/tests/fixtures/spiral.json";
+  for (const char* backend : {"exact", "float"}) {
+    const fs::path out = dir / (std::string(backend) + ".mem.json");
+    const CliRun r = run("mesh " + in + " -o " + out.string() + " --backend " + backend + " --max-memory 1M");
+    EXPECT_EQ(r.code, 4) << r.output;
+    EXPECT_NE(r.output.find("memory budget of 0.0 GiB (--max-memory) is exceeded"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_EQ(run("mesh " + in + " -o " + (dir / "x.json").string() + " --max-memory lots").code, kUsage);
+}

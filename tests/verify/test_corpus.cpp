@@ -194,7 +194,8 @@ TEST(Corpus, OverlappingDoubleCoverIsRejected) {
   Mesh<Rational>& m = f.mesh;
   const std::int64_t nv = std::int64_t(m.vertices.size());
   const std::size_t nt = m.triangles.size();
-  m.vertices.insert(m.vertices.end(), m.vertices.begin(), m.vertices.end());
+  const auto vertices = m.vertices;  // (inserting a vector's own range into it is undefined)
+  m.vertices.insert(m.vertices.end(), vertices.begin(), vertices.end());
   for (std::size_t t = 0; t < nt; ++t) {
     auto tri = m.triangles[t];
     for (auto& v : tri) v += nv;
@@ -202,7 +203,8 @@ TEST(Corpus, OverlappingDoubleCoverIsRejected) {
     m.curved.push_back(0);
   }
   const std::size_t per = m.points_per_triangle();
-  m.control_points.insert(m.control_points.end(), m.control_points.begin(), m.control_points.begin() + nt * per);
+  const auto points = m.control_points;
+  m.control_points.insert(m.control_points.end(), points.begin(), points.begin() + std::ptrdiff_t(nt * per));
   const std::size_t ne = m.curve_edges.size();
   for (std::size_t k = 0; k < ne; ++k) {
     CurveEdge c = m.curve_edges[k];
