@@ -1528,13 +1528,21 @@ def generate(rng, family):
 
 
 def run(cmd, timeout):
+    """Runs cmd; on timeout sends SIGTERM (as `timeout` or Ctrl-C would, so
+    bguard can remove its temporary file), then SIGKILL after 10 s."""
     t0 = time.time()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
-        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout)
-        return p.returncode, p.stdout.decode(errors="replace"), p.stderr.decode(errors="replace"), time.time() - t0
-    except subprocess.TimeoutExpired as e:
-        return "timeout", (e.stdout or b"").decode(errors="replace"), (e.stderr or b"").decode(errors="replace"), \
-            time.time() - t0
+        so, se = p.communicate(timeout=timeout)
+        return p.returncode, so.decode(errors="replace"), se.decode(errors="replace"), time.time() - t0
+    except subprocess.TimeoutExpired:
+        p.terminate()
+        try:
+            so, se = p.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            so, se = p.communicate()
+        return "timeout", so.decode(errors="replace"), se.decode(errors="replace"), time.time() - t0
 
 
 DOCUMENTED = {0, 1, 2, 3, 4, 5, 6}
