@@ -98,10 +98,9 @@ int run_mesh(int argc, char** argv) {
   const auto mu = parse_decimal(mu_text);
   if (!mu || *mu <= 0) return usage_error("--mu must be a positive number, got '" + mu_text + "'");
   opt.mu = *mu;
-  if (domain == "auto") opt.domain = DomainMode::auto_detect;
-  else if (domain == "closed") opt.domain = DomainMode::closed;
-  else if (domain == "bbox") opt.domain = DomainMode::bbox;
-  else return usage_error("--domain must be auto, closed or bbox");
+  const auto mode = parse_domain_mode(domain);
+  if (!mode) return usage_error("--domain must be auto, closed or bbox");
+  opt.domain = *mode;
   opt.check_input = check;
   if (!max_memory.empty()) {
     const auto m = harness::parse_memory(max_memory);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/curve_io.hpp"
 #include "core/errors.hpp"
@@ -34,41 +35,30 @@ int run_verify(int argc, char** argv) {
   verify::VerifyOptions opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* name) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)name;
-      return argv[++i];
-    };
+    std::string v;
+    auto value = [&] { return next_value(argc, argv, i, v); };
     if (a == "-h" || a == "--help") {
       usage(nullptr);
       return kExitOk;
     } else if (a == "--curves") {
-      const char* v = value("--curves");
-      if (!v) return usage("--curves needs a file");
+      if (!value()) return usage("--curves needs a file");
       curves_path = v;
     } else if (a == "--report") {
-      const char* v = value("--report");
-      if (!v) return usage("--report needs a file");
+      if (!value()) return usage("--report needs a file");
       report_path = v;
     } else if (a == "--max-subdivisions") {
-      const char* v = value("--max-subdivisions");
       char* end = nullptr;
-      const unsigned long long k = v ? std::strtoull(v, &end, 10) : 0;
-      if (!v || *end) return usage("--max-subdivisions needs a non-negative integer");
+      const bool ok = value() && !v.empty();
+      const unsigned long long k = ok ? std::strtoull(v.c_str(), &end, 10) : 0;
+      if (!ok || *end) return usage("--max-subdivisions needs a non-negative integer");
       opt.jacobian.max_subdivisions = std::size_t(k);
     } else if (a == "--conformance") {
-      const char* v = value("--conformance");
-      const std::string m = v ? v : "";
-      if (m == "exact") opt.conformance = verify::ConformanceMode::exact;
-      else if (m == "rounded") opt.conformance = verify::ConformanceMode::rounded;
-      else return usage("--conformance needs exact or rounded");
+      if (!value() || (v != "exact" && v != "rounded")) return usage("--conformance needs exact or rounded");
+      opt.conformance = v == "exact" ? verify::ConformanceMode::exact : verify::ConformanceMode::rounded;
     } else if (a == "--domain") {
-      const char* v = value("--domain");
-      const std::string m = v ? v : "";
-      if (m == "auto") opt.domain = DomainMode::auto_detect;
-      else if (m == "closed") opt.domain = DomainMode::closed;
-      else if (m == "bbox") opt.domain = DomainMode::bbox;
-      else return usage("--domain needs auto, closed or bbox");
+      const auto mode = value() ? parse_domain_mode(v) : std::nullopt;
+      if (!mode) return usage("--domain needs auto, closed or bbox");
+      opt.domain = *mode;
     } else if (a == "--no-quality") {
       opt.quality = false;
     } else if (!a.empty() && a[0] == '-') {

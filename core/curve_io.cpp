@@ -31,8 +31,8 @@ struct Reader {
     Rational q = number(v, curve, id, what);
     // Compared exactly; both the doubles 1e-100 / 1e100 and the exact powers
     // of ten are inside.
-    static const Rational hi = std::max(rational_from_double(kMaxCoordinate), pow10(100));
-    static const Rational lo = std::min(rational_from_double(kMinNonzeroCoordinate), Rational(1 / pow10(100)));
+    static const Rational hi = std::max(rational_from_double(kMaxCoordinate), *parse_decimal("1e100"));
+    static const Rational lo = std::min(rational_from_double(kMinNonzeroCoordinate), *parse_decimal("1e-100"));
     if (q != 0) {
       const Rational mag = abs(q);
       if (mag > hi || mag < lo)
@@ -40,12 +40,6 @@ struct Reader {
                             " is outside the admissible coordinate range (0 or 1e-100 <= |x| <= 1e100)");
     }
     return q;
-  }
-
-  static Rational pow10(unsigned e) {
-    mpz_class p;
-    mpz_ui_pow_ui(p.get_mpz_t(), 10, e);
-    return Rational(p);
   }
 
   /// A short decimal approximation of q, also beyond the double range.
@@ -172,10 +166,9 @@ CurveSet parse_curves(const std::string& text, const std::string& source) {
     if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1)
       throw InputError(source, -1, "", "unsupported bguard-curves version (this build reads version 1)");
     const std::string dom = doc.value("domain", "auto");
-    if (dom == "auto") set.domain = DomainMode::auto_detect;
-    else if (dom == "closed") set.domain = DomainMode::closed;
-    else if (dom == "bbox") set.domain = DomainMode::bbox;
-    else throw InputError(source, -1, "", "unknown domain \"" + dom + "\"; expected auto, closed or bbox");
+    const auto mode = parse_domain_mode(dom);
+    if (!mode) throw InputError(source, -1, "", "unknown domain \"" + dom + "\"; expected auto, closed or bbox");
+    set.domain = *mode;
     if (!doc.contains("curves") || !doc["curves"].is_array())
       throw InputError(source, -1, "", "missing \"curves\" array");
     const json& cs = doc["curves"];

@@ -22,6 +22,12 @@ const char* to_string(DomainMode m) {
   return "?";
 }
 
+std::optional<DomainMode> parse_domain_mode(std::string_view text) {
+  for (const DomainMode m : {DomainMode::auto_detect, DomainMode::closed, DomainMode::bbox})
+    if (text == to_string(m)) return m;
+  return std::nullopt;
+}
+
 bool InputCurve::is_polynomial() const {
   if (weights.empty()) return true;
   return std::all_of(weights.begin(), weights.end(), [&](const Rational& w) { return w == weights.front(); });

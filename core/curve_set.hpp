@@ -5,7 +5,9 @@
 // polynomial pipeline refuses curves with non-unit weights.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/rational.hpp"
@@ -27,6 +29,8 @@ enum class DomainMode { auto_detect, closed, bbox };
 
 const char* to_string(CurveRole r);
 const char* to_string(DomainMode m);
+/// The inverse of to_string: "auto", "closed" or "bbox"; nullopt otherwise.
+std::optional<DomainMode> parse_domain_mode(std::string_view text);
 
 struct InputCurve {
   std::string id;                ///< the file's curve_id / id, or the position if none

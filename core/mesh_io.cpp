@@ -177,10 +177,9 @@ Mesh<Rational> parse_mesh(const std::string& text, const std::string& source) {
   m.degree = int(r.integer(doc.value("degree", json()), "degree"));
   if (m.degree < 1) r.fail("degree must be >= 1");
   if (doc.contains("domain") && doc["domain"].is_object()) {
-    const std::string mode = doc["domain"].value("mode", "bbox");
-    if (mode == "closed") m.domain = DomainMode::closed;
-    else if (mode == "bbox") m.domain = DomainMode::bbox;
-    else r.fail("domain.mode must be closed or bbox");
+    const auto mode = parse_domain_mode(doc["domain"].value("mode", "bbox"));
+    if (!mode || *mode == DomainMode::auto_detect) r.fail("domain.mode must be closed or bbox");
+    m.domain = *mode;
     if (m.domain == DomainMode::bbox) {
       const json& rect = r.array(doc["domain"], "rectangle");
       if (rect.size() != 2) r.fail("domain.rectangle must be [[xmin, ymin], [xmax, ymax]]");

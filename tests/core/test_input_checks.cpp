@@ -304,9 +304,8 @@ double time_check(const CurveSet& set, InputCheckResult* out) {
 }
 }  // namespace
 
-TEST(InputChecks, Random1000CurveInstanceIsOk) {
-  const CurveSet set = random_instance(18, 1);
-  ASSERT_EQ(set.curves.size(), 1008u);
+/// Checks `set`, expects it valid and prints the time and counters.
+static void expect_valid_and_report(const CurveSet& set) {
   InputCheckResult r;
   const double ms = time_check(set, &r);
   EXPECT_TRUE(r.ok()) << dump(r);
@@ -315,15 +314,13 @@ TEST(InputChecks, Random1000CurveInstanceIsOk) {
               r.stats.filter_calls, r.stats.exact_fallbacks);
 }
 
-TEST(InputChecks, Random10000CurveInstanceIsOk) {
-  const CurveSet set = random_instance(57, 2);
-  InputCheckResult r;
-  const double ms = time_check(set, &r);
-  EXPECT_TRUE(r.ok()) << dump(r);
-  std::printf("[ perf ] %zu curves: %.2f ms, pieces %zu, candidate pairs %zu, pair tests %zu, filter %zu, exact %zu\n",
-              set.curves.size(), ms, r.stats.pieces, r.stats.candidate_pairs, r.stats.pair_tests,
-              r.stats.filter_calls, r.stats.exact_fallbacks);
+TEST(InputChecks, Random1000CurveInstanceIsOk) {
+  const CurveSet set = random_instance(18, 1);
+  ASSERT_EQ(set.curves.size(), 1008u);
+  expect_valid_and_report(set);
 }
+
+TEST(InputChecks, Random10000CurveInstanceIsOk) { expect_valid_and_report(random_instance(57, 2)); }
 
 TEST(InputChecks, ClosedCircleOfRationalArcsIsOk) {
   // Four exact quarter circles (weights 1, 1/sqrt(2) rounded: still conics)
