@@ -24,6 +24,19 @@
 
 namespace bguard {
 
+/// Whether bisection can still shrink the envelope of `p` in B's numbers
+/// (B::resolves). The magnitude that matters is that of n.p, the coordinate
+/// along the envelope's normal, per axis: a corner at the origin has tiny y
+/// but not tiny x coordinates.
+template <Backend B>
+bool above_resolution(const Piece<B>& p) {
+  const Box2& b = p.box;
+  const auto nx = B::to_interval(p.left.axis.n.x), ny = B::to_interval(p.left.axis.n.y);
+  const double mag = std::max(std::fabs(nx.first), std::fabs(nx.second)) * std::max(std::fabs(b.xmin), std::fabs(b.xmax)) +
+                     std::max(std::fabs(ny.first), std::fabs(ny.second)) * std::max(std::fabs(b.ymin), std::fabs(b.ymax));
+  return B::resolves(B::to_interval(p.height).second, mag);
+}
+
 /// In: guarded pieces (make_guarded done). Out: the conflict-free set, sorted
 /// by (curve, parameter). Returns "" or the reason of a failure.
 template <Backend B>
@@ -89,24 +102,16 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const type
       if (!envelopes_conflict<B>(pieces[i].envelope, pieces[j].envelope)) continue;
       // Bisect the one with the larger envelope height; on a tie, the piece under test.
       const bool bisect_j = B::compare(pieces[j].height, pieces[i].height) > 0;
-      {
-        // A backend that rounds its constructions cannot separate envelopes
-        // below its resolution (curves that rounding brought within a few
-        // ulps): fail now, naming both curves, instead of bisecting on.
-        // The magnitude that matters is that of n.p, the coordinate along
-        // the envelope's normal (per axis: a corner at the origin has tiny y
-        // but not tiny x coordinates).
-        const Piece<B>& big = pieces[bisect_j ? j : i];
+      // A backend that rounds its constructions cannot separate envelopes
+      // below its resolution (curves that rounding brought within a few
+      // ulps): fail now, naming both curves, instead of bisecting on.
+      if (const Piece<B>& big = pieces[bisect_j ? j : i]; !above_resolution(big)) {
         const Box2& b = big.box;
-        const auto nx = B::to_interval(big.left.axis.n.x), ny = B::to_interval(big.left.axis.n.y);
-        const double mag = std::max(std::fabs(nx.first), std::fabs(nx.second)) * std::max(std::fabs(b.xmin), std::fabs(b.xmax)) +
-                           std::max(std::fabs(ny.first), std::fabs(ny.second)) * std::max(std::fabs(b.ymin), std::fabs(b.ymax));
-        if (!B::resolves(B::to_interval(big.height).second, mag))
-          return "curves " + std::to_string(pieces[i].curve) + " and " + std::to_string(pieces[j].curve) +
-                 ": their envelopes still overlap near (" + std::to_string((b.xmin + b.xmax) / 2) + ", " +
-                 std::to_string((b.ymin + b.ymax) / 2) + ") with envelope heights below the " + B::name +
-                 " backend's resolution there (the curves are within a few ulps of each other after rounding); the "
-                 "exact backend meshes this input";
+        return "curves " + std::to_string(pieces[i].curve) + " and " + std::to_string(pieces[j].curve) +
+               ": their envelopes still overlap near (" + std::to_string((b.xmin + b.xmax) / 2) + ", " +
+               std::to_string((b.ymin + b.ymax) / 2) + ") with envelope heights below the " + B::name +
+               " backend's resolution there (the curves are within a few ulps of each other after rounding); the "
+               "exact backend meshes this input";
       }
       if (std::string err = bisect_at(bisect_j ? j : i); !err.empty()) return err;
       if (!bisect_j) break;  // i is gone; its children are queued

@@ -9,17 +9,21 @@ namespace bguard {
 
 namespace {
 
-bool is_value(double d, const Rational& q) { return std::isfinite(d) && rational_from_double(d) == q; }
+/// The nearest double of q; clears `all_exact` unless it is q itself.
+double round_coordinate(const Rational& q, bool& all_exact) {
+  double d;
+  if (exact_double(q, &d)) return d;
+  all_exact = false;
+  return nearest_double(q);
+}
 
 /// Rounds an exact curve to doubles; keeps it in `out` unless every
 /// coordinate was a double already.
 Poly<double> round_curve(Poly<Rational>&& exact, FloatBackend::CurveCompanion& out) {
   Poly<double> c(exact.size());
   bool all_exact = true;
-  for (std::size_t i = 0; i < exact.size(); ++i) {
-    c[i] = {nearest_double(exact[i].x), nearest_double(exact[i].y)};
-    all_exact = all_exact && is_value(c[i].x, exact[i].x) && is_value(c[i].y, exact[i].y);
-  }
+  for (std::size_t i = 0; i < exact.size(); ++i)
+    c[i] = {round_coordinate(exact[i].x, all_exact), round_coordinate(exact[i].y, all_exact)};
   if (all_exact) out.exact.clear();
   else out.exact = std::move(exact);
   return c;
