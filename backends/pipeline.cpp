@@ -114,26 +114,24 @@ class Mesher {
     current_ = Step::bisect_until_guardable;
     const auto t0 = Clock::now();
     std::vector<Piece<B>> roots(exact_curves_.size());
+    CurveSet as_rounded = set_;  // the input as the backend's numbers hold it
     bool rounded = false;
     for (std::size_t k = 0; k < exact_curves_.size(); ++k) {
       roots[k].c = B::curve_points(exact_curves_[k], roots[k].companion);
-      for (std::size_t i = 0; i < roots[k].c.size() && !rounded; ++i)
-        rounded = B::to_rational(roots[k].c[i].x) != exact_curves_[k][i].x ||
-                  B::to_rational(roots[k].c[i].y) != exact_curves_[k][i].y;
+      InputCurve& r = as_rounded.curves[k];
+      r.poles.clear();
+      for (const auto& p : roots[k].c) r.poles.push_back({B::to_rational(p.x), B::to_rational(p.y)});
+      r.weights.clear();
+      r.t_start = 0;
+      r.t_end = 1;
+      rounded = rounded || r.poles != exact_curves_[k];
     }
     // A backend that rounds the input (float: "p/q" coordinates, crops,
     // elevated mixed degrees) may round two valid curves into touching ones;
     // then no bisection separates their envelopes. Check the rounded curves
     // with the same exact Sec. 3.1 checks and fail at once, naming them.
     if (rounded && opt_.check_input) {
-      CurveSet r = set_;
-      for (std::size_t k = 0; k < r.curves.size(); ++k) {
-        r.curves[k].poles.clear();
-        for (const auto& p : roots[k].c) r.curves[k].poles.push_back({B::to_rational(p.x), B::to_rational(p.y)});
-        r.curves[k].weights.clear();
-        r.curves[k].t_start = 0;
-        r.curves[k].t_end = 1;
-      }
+      const CurveSet& r = as_rounded;
       const InputCheckResult chk = check_input_assumptions(r);
       if (!chk.ok())
         return fail(Step::bisect_until_guardable,

@@ -46,7 +46,7 @@ template <class FT> FT l1_norm(const Vec2<FT>& a) {
 
 /// Value conversion between number types; exact into Rational, nearest into double.
 template <class To, class From> To number_cast(const From& v) { return To(v); }
-template <> inline double number_cast<double, Rational>(const Rational& v) { return v.get_d(); }
+template <> inline double number_cast<double, Rational>(const Rational& v) { return nearest_double(v); }
 template <> inline Rational number_cast<Rational, double>(const double& v) { return rational_from_double(v); }
 
 template <class To, class From>
