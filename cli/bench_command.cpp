@@ -119,8 +119,7 @@ int merge_cmd(int argc, char** argv, int full_argc, char** full_argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" || a == "-o") {
-      if (i + 1 >= argc) return usage_error("--out needs a directory");
-      out = argv[++i];
+      if (!next_value(argc, argv, i, out)) return usage_error("--out needs a directory");
     } else if (a == "-h" || a == "--help") {
       std::fputs(kUsage, stdout);
       return kExitOk;

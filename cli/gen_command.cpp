@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
 #include "core/rational.hpp"
@@ -49,7 +50,8 @@ int run_gen(int argc, char** argv) {
   unsigned long long jobs = 2;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    std::string text;
+    auto value = [&]() -> const char* { return next_value(argc, argv, i, text) ? text.c_str() : nullptr; };
     unsigned long long v = 0;
     if (a == "-h" || a == "--help") {
       usage(nullptr);
