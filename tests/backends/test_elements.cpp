@@ -1,6 +1,7 @@
 // Steps (4) and (5): control nets of curved (Sec. 3.3.1) and straight (Sec.
 // 3.3.2) elements satisfy the Prop. 3.9 premise and interpolate their edges
-// exactly, on every backend and for degrees 1 to 10.
+// exactly, on every backend and for degrees 1 to 10; the exact verifier
+// certifies each such element regular (and the folded one irregular).
 #include <random>
 
 #include "backends/curved_element.hpp"
@@ -8,6 +9,7 @@
 #include "backends/piece.hpp"
 #include "backends/straight_element.hpp"
 #include "tests/backends/backend_types.hpp"
+#include "verify/jacobian_bound.hpp"
 
 namespace bguard::test {
 namespace {
@@ -15,6 +17,18 @@ namespace {
 template <class B>
 class ElementTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ElementTest, AllBackends, BackendName);
+
+/// The oracle's verdict (verify/, exact) on a single element with this net:
+/// Prop. 3.9 is sufficient for regularity, so every net that satisfies its
+/// premise must be certified regular.
+template <class FT>
+verify::ElementStatus oracle(const std::vector<Vec2<FT>>& net, int n) {
+  Mesh<Rational> m;
+  m.degree = n;
+  m.triangles = {{0, 1, 2}};
+  for (const auto& p : net) m.control_points.push_back(convert<Rational>(p));
+  return verify::jacobian_bound(m, 0).status;
+}
 
 /// A random guardable curve of degree n: control vectors with positive x and
 /// slopes in (-3, 3), coordinates on a 1/64 grid (exact doubles).
@@ -46,6 +60,7 @@ TYPED_TEST(ElementTest, CurvedNetsSatisfyProp39AndInterpolateTheCurve) {
         std::vector<Vec2<FT>> net(triangle_point_count(n));
         ASSERT_TRUE(curved_element_net<B>(c, side == 0 ? p.left : p.right, net.data()));
         EXPECT_TRUE(satisfies_prop39<B>(net.data(), n)) << "degree " << n << " trial " << trial << " side " << side;
+        EXPECT_EQ(oracle(net, n), verify::ElementStatus::certified_regular) << "degree " << n << " trial " << trial;
         // Edge a -> b is the curve itself, corner c is the guard.
         for (int t = 0; t <= n; ++t) EXPECT_EQ(net[bernstein_index(n, n - t, t)], c[t]);
         EXPECT_EQ(net[bernstein_index(n, 0, 0)], (side == 0 ? p.left : p.right).o);
@@ -70,6 +85,7 @@ TYPED_TEST(ElementTest, StraightNetWithMonotoneNonUniformEdgeSatisfiesProp39) {
     }
     straight_element_interior<B>(a, b, c, n, net.data());
     EXPECT_TRUE(satisfies_prop39<B>(net.data(), n)) << "degree " << n;
+    EXPECT_EQ(oracle(net, n), verify::ElementStatus::certified_regular) << "degree " << n;
   }
 }
 
@@ -84,6 +100,7 @@ TYPED_TEST(ElementTest, Prop39RejectsAFoldedNet) {
   net[bernstein_index(2, 0, 1)] = P<B>(Rational(3, 2), Rational(1, 2));
   net[bernstein_index(2, 1, 0)] = P<B>(Rational(1, 2), Rational(1, 2));
   EXPECT_FALSE(satisfies_prop39<B>(net.data(), 2));
+  EXPECT_EQ(oracle(net, 2), verify::ElementStatus::certified_irregular);  // really folded, not just unproven
 }
 
 }  // namespace
