@@ -110,7 +110,7 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
   const bool doubles = req.backend == FloatBackend::name;
   if (doubles) vo.conformance = verify::ConformanceMode::rounded;
   const verify::VerifyReport rep = verify::verify_mesh(exact, set, vo);
-  const bool strictly_conforming = !doubles || (rep.certified() && verify::check_conformance(exact, set).passed());
+  const bool strictly_conforming = rep.conforms_exactly;
   row["ms"]["verify"] = ms_since(tv);
   v["verdict"] = rep.certified() ? (strictly_conforming ? "certified" : "certified_rounded") : "not_certified";
   v["conformance_mode"] = verify::to_string(vo.conformance);

@@ -36,7 +36,9 @@ void homogeneous_piece(const InputCurve& c, const Rational& t0, const Rational& 
 
 const char* to_string(ConformanceMode m) { return m == ConformanceMode::exact ? "exact" : "rounded"; }
 
-CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves, ConformanceMode mode) {
+CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves, ConformanceMode mode,
+                              bool* on_curves_exactly) {
+  bool exactly = true;  // rounded mode: every compared point is also the exact one
   CheckResult r;
   r.name = "conformance";
   r.note = mode == ConformanceMode::exact
@@ -89,10 +91,12 @@ CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves
     for (int s = 0; s <= n && ok; ++s) {
       const Rational& cw = hw[s].x;  // > 0: positive weights, convex combinations
       Vec2<Rational> expect(hxy[s].x / cw, hxy[s].y / cw);
-      if (rounded)
+      const Vec2<Rational>& got = mesh.control_points[base + pos[s]];
+      if (rounded) {
+        if (got != expect) exactly = false;
         for (Rational* v : {&expect.x, &expect.y})
           if (const double d = nearest_double(*v); std::isfinite(d)) *v = rational_from_double(d);
-      const Vec2<Rational>& got = mesh.control_points[base + pos[s]];
+      }
       if (got != expect) {
         ok = false;
         why = "control point " + std::to_string(s) + " is (" + q(got.x) + ", " + q(got.y) + "), the curve's is (" +
@@ -145,6 +149,7 @@ CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves
     if (!ok) r.add("coverage", name + ": needs " + std::to_string(need) + "x coverage of [" + q(c.t_start) + ", " +
                                    q(c.t_end) + "]; " + why);
   }
+  if (on_curves_exactly) *on_curves_exactly = r.passed() && exactly;
   return r;
 }
 

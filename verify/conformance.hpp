@@ -31,7 +31,9 @@ const char* to_string(ConformanceMode m);
 
 /// `mode` is the mesh's domain mode (closed or bbox). Codes: curve_index,
 /// bad_interval, duplicate_tag, curve_degree, edge_not_on_curve, coverage.
+/// `on_curves_exactly` (optional): whether the check passed with every edge
+/// exactly on its curve, i.e. it would pass in exact mode too.
 CheckResult check_conformance(const Mesh<Rational>& mesh, const CurveSet& curves,
-                              ConformanceMode mode = ConformanceMode::exact);
+                              ConformanceMode mode = ConformanceMode::exact, bool* on_curves_exactly = nullptr);
 
 }  // namespace bguard::verify

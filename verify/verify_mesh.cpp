@@ -180,7 +180,7 @@ VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, con
   }
   rep.checks.push_back(std::move(reg));
   rep.conformance = opt.conformance;
-  rep.checks.push_back(check_conformance(mesh, curves, opt.conformance));
+  rep.checks.push_back(check_conformance(mesh, curves, opt.conformance, &rep.conforms_exactly));
   rep.checks.push_back(check_continuity(mesh));
   CheckResult part = check_partition(mesh, curves, &rep.partition, opt.conformance);
   const DomainMode want = opt.domain != DomainMode::auto_detect ? opt.domain : curves.domain;

@@ -45,6 +45,9 @@ struct VerifyReport {
   double seconds = 0;
   bool quality_computed = false;
   ConformanceMode conformance = ConformanceMode::exact;  ///< the mode the conformance check ran in
+  /// Conformance passed with every curve edge exactly on its curve (in
+  /// rounded mode: no rounding was needed, so exact mode would certify too).
+  bool conforms_exactly = false;
 
   bool certified() const;
   const CheckResult* check(const std::string& name) const;

@@ -96,6 +96,7 @@ TEST(Corpus, GoodClosedMesh) {
   const Fixture f = closed_fixture();
   const VerifyReport r = verify_mesh(f.mesh, f.curves);
   EXPECT_TRUE(r.certified()) << r.summary();
+  EXPECT_TRUE(r.conforms_exactly);
   EXPECT_EQ(r.partition.boundary_loops, 1u);
   EXPECT_EQ(r.partition.element_area_sum, 4);
 }
@@ -140,6 +141,7 @@ TEST(Corpus, RoundedConformanceAcceptsTheNearestDoublesAndNothingElse) {
   EXPECT_NE(ok.to_json().find("\"conformance_mode\": \"rounded\""), std::string::npos);
   EXPECT_EQ(ok.partition.boundary_loops, 1u);
   EXPECT_EQ(ok.partition.element_area_sum, ok.partition.domain_area);
+  EXPECT_FALSE(ok.conforms_exactly);  // the thirds were rounded
 
   const VerifyReport strict = verify_mesh(f.mesh, f.curves);
   EXPECT_FALSE(strict.certified());
