@@ -11,10 +11,10 @@ namespace {
 
 /// The nearest double of q; clears `all_exact` unless it is q itself.
 double round_coordinate(const Rational& q, bool& all_exact) {
-  double d;
-  if (exact_double(q, &d)) return d;
-  all_exact = false;
-  return nearest_double(q);
+  bool exact = true;
+  const double d = nearest_double(q, &exact);
+  all_exact = all_exact && exact;
+  return d;
 }
 
 /// Rounds an exact curve to doubles; keeps it in `out` unless every

@@ -48,13 +48,15 @@ bool exact_double(const Rational& q, double* out) {
   return true;
 }
 
-double nearest_double(const Rational& q) {
+double nearest_double(const Rational& q, bool* exact) {
+  if (exact) *exact = true;
   const int s = sgn(q);
   if (s == 0) return 0.0;
   {  // fast path: q is a double (mpq_get_d truncates, so it is then exact)
     double d;
     if (exact_double(q, &d)) return d;
   }
+  if (exact) *exact = false;
   mpz_class a = abs(q.get_num());
   const mpz_class& b = q.get_den();
   // E = floor(log2(a / b)): 2^E <= a/b < 2^(E+1).

@@ -30,8 +30,9 @@ bool exact_double(const Rational& q, double* out = nullptr);
 /// The double nearest to q, ties to even (IEEE 754 round-to-nearest of the
 /// exact value, subnormals included; +-inf beyond the double range). A
 /// construction rounded this way is off by at most half an ulp, however deep
-/// the exact construction was. Exact doubles come back unchanged.
-double nearest_double(const Rational& q);
+/// the exact construction was. Exact doubles come back unchanged; `exact`
+/// (optional) tells whether q was one.
+double nearest_double(const Rational& q, bool* exact = nullptr);
 
 /// Shortest decimal text that reads back as exactly v (std::to_chars).
 std::string double_to_string(double v);

@@ -84,3 +84,13 @@ TEST(Rational, NearestDoubleAtTheEdgesOfTheRange) {
   EXPECT_EQ(nearest_double(big + half_ulp), INFINITY);  // tie rounds to even: 2^1024 overflows
   EXPECT_EQ(nearest_double(-big * 4), -INFINITY);
 }
+
+TEST(Rational, NearestDoubleTellsWhetherItWasExact) {
+  bool exact = false;
+  EXPECT_EQ(nearest_double(Rational(3, 4), &exact), 0.75);
+  EXPECT_TRUE(exact);
+  EXPECT_EQ(nearest_double(Rational(1, 3), &exact), 1.0 / 3.0);
+  EXPECT_FALSE(exact);
+  EXPECT_EQ(nearest_double(Rational(0), &exact), 0.0);
+  EXPECT_TRUE(exact);
+}
