@@ -5,6 +5,9 @@
 // failing step and a reason.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include "backends/exact_backend.hpp"
 #include "backends/float_backend.hpp"
 #include "backends/pipeline_types.hpp"
@@ -17,5 +20,18 @@ PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const Pipelin
 
 extern template PipelineResult<Rational> run_pipeline<ExactBackend>(const CurveSet&, const PipelineOptions&);
 extern template PipelineResult<double> run_pipeline<FloatBackend>(const CurveSet&, const PipelineOptions&);
+
+/// Run-time selection by name (B::name): calls f(B{}) for the backend named
+/// `name` and returns true, or returns false for an unknown name. The one
+/// place where a backend is registered for the command line and the harness.
+template <class F>
+bool with_backend(std::string_view name, F&& f) {
+  if (name == ExactBackend::name) return f(ExactBackend{}), true;
+  if (name == FloatBackend::name) return f(FloatBackend{}), true;
+  return false;
+}
+
+/// The registered names, "exact, float", for messages.
+inline std::string backend_names() { return std::string(ExactBackend::name) + ", " + FloatBackend::name; }
 
 }  // namespace bguard

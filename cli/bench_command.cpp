@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "backends/pipeline.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
@@ -99,7 +100,7 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
   if (opt.out.empty()) return usage_error("no --out RESULTS_DIR");
   if (opt.backends.empty()) return usage_error("no backends");
   for (const auto& b : opt.backends)
-    if (b != "exact" && b != "float") return usage_error("unknown backend '" + b + "' (exact, float)");
+    if (!with_backend(b, [](auto) {})) return usage_error("unknown backend '" + b + "' (" + backend_names() + ")");
   if (opt.mus.empty()) return usage_error("no mu");
   for (const auto& m : opt.mus) {
     const auto q = parse_decimal(m);

@@ -111,7 +111,7 @@ int run_mesh(int argc, char** argv) {
   else if (self_check == "always") opt.self_check = SelfCheck::always;
   else if (self_check == "never") opt.self_check = SelfCheck::never;
   else return usage_error("--self-check must be auto, always or never");
-  if (backend != "exact" && backend != "float") return usage_error("unknown backend '" + backend + "' (exact, float)");
+  if (!with_backend(backend, [](auto) {})) return usage_error("unknown backend '" + backend + "' (" + backend_names() + ")");
 
   const auto t0 = std::chrono::steady_clock::now();
   CurveSet set;
@@ -132,8 +132,11 @@ int run_mesh(int argc, char** argv) {
     return kExitInvalidInput;
   }
   const double ms_read = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (backend == "exact") return finish(run_pipeline<ExactBackend>(set, opt), input, out, stats, backend, mu_text, ms_read);
-  return finish(run_pipeline<FloatBackend>(set, opt), input, out, stats, backend, mu_text, ms_read);
+  int code = kExitInternal;
+  with_backend(backend, [&](auto b) {
+    code = finish(run_pipeline<decltype(b)>(set, opt), input, out, stats, backend, mu_text, ms_read);
+  });
+  return code;
 }
 
 }  // namespace bguard::cli

@@ -207,7 +207,7 @@ nlohmann::ordered_json run_one(const WorkerRequest& req) {
     auto f = failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "usage", "mu must be a positive number");
     return f;
   }
-  if (req.backend != "exact" && req.backend != "float")
+  if (!with_backend(req.backend, [](auto) {}))
     return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "usage", "unknown backend");
   CurveSet set;
   try {
@@ -224,8 +224,7 @@ nlohmann::ordered_json run_one(const WorkerRequest& req) {
   PipelineOptions opt;
   opt.mu = *mu;
   try {
-    if (req.backend == "exact") fill(row, req, set, run_pipeline<ExactBackend>(set, opt), ms_read, t_start);
-    else fill(row, req, set, run_pipeline<FloatBackend>(set, opt), ms_read, t_start);
+    with_backend(req.backend, [&](auto b) { fill(row, req, set, run_pipeline<decltype(b)>(set, opt), ms_read, t_start); });
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
