@@ -1,4 +1,5 @@
-// bguard bench run --datasets DIR... [--backends exact,float] [--mu 1e-2,...]
+// bguard bench run --datasets DIR... [--constructions auto,bg,rbg,...] [--backends exact,float]
+//                  [--o-points midpoint,p0,...] [--mu 1e-2,...]
 //                  [--jobs N] [--timeout S] [--memory M] --out RESULTS_DIR
 //                  [--shard K/N] [--save-meshes K] [--no-progress]
 // bguard bench merge --out RESULTS_DIR PART_DIR...
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "backends/pipeline.hpp"
+#include "backends/variant.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
@@ -28,14 +30,21 @@ namespace bguard::cli {
 namespace {
 
 const char* kUsage =
-    "usage: bguard bench run --datasets DIR... --out RESULTS_DIR [--backends exact,float] [--mu 1e-2[,...]]\n"
+    "usage: bguard bench run --datasets DIR... --out RESULTS_DIR [--constructions auto[,...]]\n"
+    "                        [--backends exact,float] [--o-points midpoint[,...]] [--mu 1e-2[,...]]\n"
     "                        [--jobs N] [--timeout SECONDS] [--memory 4G] [--shard K/N]\n"
     "                        [--save-meshes K] [--no-progress]\n"
     "       bguard bench merge --out RESULTS_DIR PART_DIR...\n"
-    "Every (instance, backend, mu) runs in its own worker process and is verified exactly;\n"
-    "rows go to RESULTS_DIR/runs.jsonl (rerun to resume), the header to RESULTS_DIR/context.json.\n"
-    "Defaults: backends exact,float; mu 1e-2; jobs 1; timeout 600 s; memory 4G per worker;\n"
-    "save-meshes 1 (meshes of the first K instances per dataset, for the report's pictures).\n";
+    "Every (instance, variant) runs in its own worker process and is verified exactly; the\n"
+    "variants are constructions x backends x o-points x mu (bg takes the midpoint o only).\n"
+    "Rows go to RESULTS_DIR/runs.jsonl (rerun to resume), the header to RESULTS_DIR/context.json.\n"
+    "Constructions: auto (bg for polynomial input, rbg for rational), bg, rbg, rbg-conepair,\n"
+    "rbg-visibility. O-points (RBG Fig. 7): midpoint, p0, below-w, below-half-w.\n"
+    "Defaults: constructions auto; backends exact,float; o-points midpoint; mu 1e-2; jobs 1;\n"
+    "timeout 600 s; memory 4G per worker; save-meshes 1 (meshes of the first K instances per\n"
+    "dataset, for the report's pictures).\n";
+
+const char* kOPointList = "midpoint, p0, below-w, below-half-w";
 
 int usage_error(const std::string& why) {
   std::fprintf(stderr, "bguard bench: %s\n%s", why.c_str(), kUsage);
@@ -60,6 +69,22 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
     std::string v;
     if (a == "--datasets" || a == "--dataset") {
       while (i + 1 < argc && argv[i + 1][0] != '-') opt.datasets.push_back(argv[++i]);
+    } else if (a == "--constructions" || a == "--construction") {
+      if (!value(v)) return usage_error("--constructions needs a list");
+      opt.constructions.clear();
+      for (const auto& c : harness::split_list(v)) {
+        const auto id = parse_construction(c);
+        if (!id) return usage_error("unknown construction '" + c + "' (auto, " + construction_list() + ")");
+        opt.constructions.push_back(*id);
+      }
+    } else if (a == "--o-points" || a == "--o-point") {
+      if (!value(v)) return usage_error("--o-points needs a list");
+      opt.o_points.clear();
+      for (const auto& o : harness::split_list(v)) {
+        const auto id = parse_o_point(o);
+        if (!id) return usage_error("unknown o-point '" + o + "' (" + kOPointList + ")");
+        opt.o_points.push_back(*id);
+      }
     } else if (a == "--backends" || a == "--backend") {
       if (!value(v)) return usage_error("--backends needs a list");
       opt.backends = harness::split_list(v);
@@ -98,6 +123,8 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
   }
   if (opt.datasets.empty()) return usage_error("no --datasets");
   if (opt.out.empty()) return usage_error("no --out RESULTS_DIR");
+  if (opt.constructions.empty()) return usage_error("no constructions");
+  if (opt.o_points.empty()) return usage_error("no o-points");
   if (opt.backends.empty()) return usage_error("no backends");
   for (const auto& b : opt.backends)
     if (!with_backend(b, [](auto) {})) return usage_error("unknown backend '" + b + "' (" + backend_names() + ")");
@@ -137,17 +164,32 @@ int merge_cmd(int argc, char** argv, int full_argc, char** full_argv) {
 
 int worker_cmd(int argc, char** argv) {
   harness::WorkerRequest req;
+  bool have_backend = false, have_mu = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--dataset") req.dataset = v;
     else if (a == "--instance") req.instance = v;
     else if (a == "--file") req.file = v;
-    else if (a == "--backend") req.backend = v;
-    else if (a == "--mu") req.mu = v;
+    else if (a == "--construction") {
+      const auto c = parse_construction(v);
+      if (!c) return usage_error("worker: unknown construction '" + v + "' (auto, " + construction_list() + ")");
+      req.variant.construction = *c;
+    } else if (a == "--o-point") {
+      const auto o = parse_o_point(v);
+      if (!o) return usage_error("worker: unknown o-point '" + v + "' (" + kOPointList + ")");
+      req.variant.o_point = *o;
+    } else if (a == "--backend") {
+      req.variant.backend = v;
+      have_backend = true;
+    } else if (a == "--mu") {
+      req.variant.mu = v;
+      have_mu = true;
+    }
     else if (a == "--mesh-out") req.mesh_out = v;
     else return usage_error("worker: unknown argument '" + a + "'");
   }
-  if (req.file.empty() || req.backend.empty() || req.mu.empty()) return usage_error("worker: needs --file --backend --mu");
+  if (req.file.empty() || !have_backend || !have_mu || req.variant.backend.empty() || req.variant.mu.empty())
+    return usage_error("worker: needs --file --backend --mu");
   try {
     const auto row = harness::run_one(req);
     std::printf("%s\n", row.dump().c_str());

@@ -63,8 +63,7 @@ bool drain(int& fd, std::string& buf, std::size_t cap) {
 }
 
 std::string mesh_path_for(const DriverOptions& opt, const Task& t) {
-  return (fs::path(opt.out) / "meshes" / t.instance.dataset /
-          (t.instance.name + "." + t.backend + ".mu" + t.mu + ".mesh.json")).string();
+  return (fs::path(opt.out) / "meshes" / t.instance.dataset / mesh_file_name(t)).string();
 }
 
 pid_t spawn(const DriverOptions& opt, Running& r) {
@@ -73,7 +72,9 @@ pid_t spawn(const DriverOptions& opt, Running& r) {
   if (::pipe2(errp, O_CLOEXEC) != 0) { ::close(outp[0]); ::close(outp[1]); return -1; }
   std::vector<std::string> args{opt.exe, "bench", "worker", "--dataset", r.task.instance.dataset,
                                 "--instance", r.task.instance.name, "--file", r.task.instance.file,
-                                "--backend", r.task.backend, "--mu", r.task.mu};
+                                "--construction", to_string(r.task.variant.construction),
+                                "--backend", r.task.variant.backend,
+                                "--o-point", to_string(r.task.variant.o_point), "--mu", r.task.variant.mu};
   if (!r.mesh_path.empty()) { args.push_back("--mesh-out"); args.push_back(r.mesh_path); }
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -162,7 +163,7 @@ nlohmann::ordered_json classify_worker(const Task& t, const std::string& out, co
                                        bool timed_out, const DriverOptions& opt) {
   const auto& in = t.instance;
   auto fail = [&](const std::string& kind, const std::string& reason) {
-    return failure_row(in.dataset, in.name, in.file, t.backend, t.mu, kind, reason);
+    return failure_row(in.dataset, in.name, in.file, t.variant, kind, reason);
   };
   const std::string err_tail = one_line(err);
   if (timed_out) {
@@ -201,9 +202,10 @@ nlohmann::ordered_json classify_worker(const Task& t, const std::string& out, co
 int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) {
   std::vector<std::vector<Instance>> sets;
   std::vector<Task> tasks;
+  const std::vector<Variant> variants = make_variants(opt.constructions, opt.backends, opt.o_points, opt.mus);
   try {
     for (const auto& d : opt.datasets) sets.push_back(list_dataset(d));
-    tasks = make_tasks(sets, opt.backends, opt.mus, opt.save_meshes);
+    tasks = make_tasks(sets, variants, opt.save_meshes);
   } catch (const IoError& e) {
     std::fprintf(stderr, "bguard bench run: %s\n", e.what());
     return kExitUsage;
@@ -230,7 +232,13 @@ int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) 
     if (done_keys.count(t.key())) ++already;
     else pending.push_back(std::move(t));
 
-  nlohmann::json options = {{"datasets", opt.datasets}, {"backends", opt.backends}, {"mu", opt.mus},
+  std::vector<std::string> construction_texts, o_point_texts, variant_names;
+  for (const auto c : opt.constructions) construction_texts.emplace_back(to_string(c));
+  for (const auto o : opt.o_points) o_point_texts.emplace_back(to_string(o));
+  for (const auto& v : variants) variant_names.push_back(v.name() + "|" + v.mu);
+  nlohmann::json options = {{"datasets", opt.datasets}, {"constructions", construction_texts},
+                            {"backends", opt.backends}, {"o_points", o_point_texts}, {"mu", opt.mus},
+                            {"variants", variant_names},
                             {"jobs", opt.jobs}, {"timeout_s", opt.timeout_s}, {"memory_bytes", opt.memory_bytes},
                             {"shard", std::to_string(opt.shard.k) + "/" + std::to_string(opt.shard.n)},
                             {"tasks_in_shard", mine.size()}, {"tasks_total", tasks.size()},

@@ -1,4 +1,4 @@
-// `bguard bench run`: runs every (instance, backend, mu) of the selected shard
+// `bguard bench run`: runs every (instance, variant) of the selected shard
 // in an isolated worker process and appends one row per run (issue 5, item 1).
 #pragma once
 
@@ -14,8 +14,10 @@ namespace bguard::harness {
 
 struct DriverOptions {
   std::vector<std::string> datasets;  ///< dataset folders
+  std::vector<ConstructionId> constructions{ConstructionId::automatic};
   std::vector<std::string> backends{"exact", "float"};
-  std::vector<std::string> mus{"1e-2"};
+  std::vector<OPoint> o_points{OPoint::midpoint};
+  std::vector<std::string> mus{"1e-2"};  ///< the variants: make_variants(constructions, backends, o_points, mus)
   int jobs = 1;                        ///< concurrent workers (>= 1)
   double timeout_s = 600;              ///< wall-clock limit per run (> 0); the worker is SIGKILLed after it
   std::uint64_t memory_bytes = 0;      ///< RLIMIT_AS per worker; 0 = no limit

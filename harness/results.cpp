@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
+#include "harness/tasks.hpp"
 
 namespace bguard::harness {
 
@@ -43,6 +44,22 @@ void RowWriter::append(const std::string& line) {
   if (::fsync(fd_) != 0) throw IoError("cannot fsync " + path_ + ": " + std::strerror(errno));
 }
 
+bool upgrade_row(nlohmann::json& row) {
+  if (!row.is_object() || row.contains("variant")) return false;
+  const auto str = [&](const char* k) { return row.contains(k) && row[k].is_string(); };
+  if (!str("dataset") || !str("instance") || !str("backend") || !str("mu")) return false;
+  Variant v;
+  v.construction = ConstructionId::bg;
+  v.backend = row["backend"].get<std::string>();
+  v.mu = row["mu"].get<std::string>();
+  row["key"] = variant_key(row["dataset"].get<std::string>(), row["instance"].get<std::string>(), v);
+  row["variant"] = v.name();
+  row["construction"] = "bg";
+  row["construction_used"] = "bg";
+  row["o_point"] = to_string(v.o_point);
+  return true;
+}
+
 std::vector<nlohmann::json> read_rows(const std::string& path, std::size_t* skipped) {
   std::vector<nlohmann::json> rows;
   std::size_t bad = 0;
@@ -52,7 +69,10 @@ std::vector<nlohmann::json> read_rows(const std::string& path, std::size_t* skip
     if (line.empty()) continue;
     try {
       auto j = nlohmann::json::parse(line);
-      if (j.is_object() && j.contains("key")) rows.push_back(std::move(j));
+      if (j.is_object() && j.contains("key")) {
+        upgrade_row(j);
+        rows.push_back(std::move(j));
+      }
       else ++bad;
     } catch (const nlohmann::json::exception&) {
       ++bad;

@@ -1,5 +1,5 @@
 // A results directory (harness/README.md): context.json (the header: commit,
-// build, host, CPU, date, command lines) and runs.jsonl (one bguard-run v1
+// build, host, CPU, date, command lines) and runs.jsonl (one bguard-run v2
 // JSON object per line, appended and fsync'ed one at a time).
 #pragma once
 
@@ -32,8 +32,15 @@ class RowWriter {
   std::string path_;
 };
 
-/// Every complete, parsable row of `path` in file order. Unparsable lines
-/// (a torn write) are skipped and counted in *skipped. A missing file is empty.
+/// Reads a bguard-run v1 row (no "variant"; key "DATASET/INSTANCE|BACKEND|MU")
+/// as the v2 row of variant "bg/BACKEND": key, variant, construction and
+/// construction_used "bg", o_point "midpoint" (v1 had BG elements only).
+/// Other rows are left as they are. Returns whether the row was changed.
+bool upgrade_row(nlohmann::json& row);
+
+/// Every complete, parsable row of `path` in file order, v1 rows upgraded
+/// (upgrade_row). Unparsable lines (a torn write) are skipped and counted in
+/// *skipped. A missing file is empty.
 std::vector<nlohmann::json> read_rows(const std::string& path, std::size_t* skipped = nullptr);
 
 /// The keys of `rows`.

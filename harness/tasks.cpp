@@ -7,25 +7,49 @@
 
 namespace bguard::harness {
 
-std::string Task::key() const { return instance.dataset + "/" + instance.name + "|" + backend + "|" + mu; }
+std::string variant_key(const std::string& dataset, const std::string& instance, const Variant& v) {
+  return dataset + "/" + instance + "|" + v.name() + "|" + v.mu;
+}
 
-std::vector<Task> make_tasks(const std::vector<std::vector<Instance>>& datasets, const std::vector<std::string>& backends,
-                             const std::vector<std::string>& mus, int save_meshes) {
+std::string Task::key() const { return variant_key(instance.dataset, instance.name, variant); }
+
+std::vector<Variant> make_variants(const std::vector<ConstructionId>& constructions,
+                                   const std::vector<std::string>& backends, const std::vector<OPoint>& o_points,
+                                   const std::vector<std::string>& mus) {
+  static const std::vector<OPoint> bg_o{OPoint::midpoint};
+  std::vector<Variant> out;
+  for (const ConstructionId c : constructions)
+    for (const auto& b : backends)
+      for (const OPoint o : c == ConstructionId::bg ? bg_o : o_points)  // bg has no point o
+        for (const auto& mu : mus) out.push_back(Variant{c, b, mu, o});
+  return out;
+}
+
+std::vector<Task> make_tasks(const std::vector<std::vector<Instance>>& datasets, const std::vector<Variant>& variants,
+                             int save_meshes) {
   std::vector<Task> out;
   std::set<std::string> keys;
   for (const auto& ds : datasets) {
     int pos = 0;
     for (const auto& inst : ds) {
-      for (const auto& b : backends)
-        for (const auto& mu : mus) {
-          Task t{inst, b, mu, pos < save_meshes};
-          if (!keys.insert(t.key()).second) throw IoError("two runs with the same key '" + t.key() + "'");
-          out.push_back(std::move(t));
-        }
+      for (const auto& v : variants) {
+        Task t{inst, v, pos < save_meshes};
+        if (!keys.insert(t.key()).second) throw IoError("two runs with the same key '" + t.key() + "'");
+        out.push_back(std::move(t));
+      }
       ++pos;
     }
   }
   return out;
+}
+
+std::string mesh_file_name(const Task& t) {
+  std::string v = t.variant.name();
+  for (char& c : v) {
+    if (c == '/' || c == '+') c = '.';
+    else if (c == '=') c = '-';
+  }
+  return t.instance.name + "." + v + ".mu" + t.variant.mu + ".mesh.json";
 }
 
 std::optional<Shard> parse_shard(const std::string& text) {

@@ -1,4 +1,5 @@
-// The work of a benchmark run: instances x backends x mu, its keys and shards.
+// The work of a benchmark run: instances x variants (construction x backend x
+// o-point x mu, backends/variant.hpp), its keys and shards.
 #pragma once
 
 #include <cstdint>
@@ -6,26 +7,42 @@
 #include <string>
 #include <vector>
 
+#include "backends/variant.hpp"
 #include "harness/instances.hpp"
 
 namespace bguard::harness {
 
-/// One run: an instance meshed by one backend with one mu, then verified.
+/// One run: an instance meshed with one variant (construction, backend, o-point, mu), then verified.
 struct Task {
   Instance instance;
-  std::string backend;  ///< "exact" | "float"
-  std::string mu;       ///< mu as written on the command line (e.g. "1e-2"); the key uses it verbatim
+  Variant variant;         ///< variant.mu as written on the command line (e.g. "1e-2"); the key uses it verbatim
   bool save_mesh = false;  ///< keep the mesh (and per-element quality) for the report's pictures
 
-  /// "DATASET/INSTANCE|BACKEND|MU": identifies a row in runs.jsonl (resume, merge, compare).
+  /// "DATASET/INSTANCE|VARIANT|MU" with VARIANT = Variant::name() (e.g. "bg/exact",
+  /// "rbg/float+o=p0"): identifies a row in runs.jsonl (resume, merge, compare).
   std::string key() const;
 };
 
-/// Every combination, in dataset, instance, backend, mu order. The first
+/// Row key of (dataset, instance, variant): as Task::key().
+std::string variant_key(const std::string& dataset, const std::string& instance, const Variant& v);
+
+/// The variants of a run: the cross product constructions x backends x o-points
+/// x mus, in that nesting order. The only place the command line's lists become
+/// variants. `bg` ignores o (RBG Def. 5 has no counterpart in BG), so bg gets the
+/// default o-point only (no duplicate runs under other names).
+std::vector<Variant> make_variants(const std::vector<ConstructionId>& constructions,
+                                   const std::vector<std::string>& backends, const std::vector<OPoint>& o_points,
+                                   const std::vector<std::string>& mus);
+
+/// Every (instance, variant), in dataset, instance, variant order. The first
 /// `save_meshes` instances of each dataset get save_mesh. Throws IoError if two
 /// tasks would share a key (two folders with the same dataset and file names).
-std::vector<Task> make_tasks(const std::vector<std::vector<Instance>>& datasets, const std::vector<std::string>& backends,
-                             const std::vector<std::string>& mus, int save_meshes);
+std::vector<Task> make_tasks(const std::vector<std::vector<Instance>>& datasets, const std::vector<Variant>& variants,
+                             int save_meshes);
+
+/// The file name of a saved mesh: "INSTANCE.CONSTRUCTION.BACKEND[.o-POINT].muMU.mesh.json"
+/// ('/' and '+' of the variant name become '.', '=' becomes '-').
+std::string mesh_file_name(const Task& t);
 
 /// Part k (1-based) of n.
 struct Shard {

@@ -19,6 +19,7 @@
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/mesh_io.hpp"
+#include "harness/tasks.hpp"
 #include "verify/conformance.hpp"
 #include "verify/verify_mesh.hpp"
 
@@ -59,16 +60,20 @@ nlohmann::ordered_json summary(const std::vector<double>& v) {
 std::string step_key(Step s) { return step_name(s); }
 
 nlohmann::ordered_json base_row(const std::string& dataset, const std::string& instance, const std::string& file,
-                                const std::string& backend, const std::string& mu) {
+                                const Variant& v) {
   nlohmann::ordered_json r;
   r["format"] = "bguard-run";
-  r["version"] = 1;
-  r["key"] = row_key(dataset, instance, backend, mu);
+  r["version"] = kRowVersion;
+  r["key"] = variant_key(dataset, instance, v);
   r["dataset"] = dataset;
   r["instance"] = instance;
   r["file"] = file;
-  r["backend"] = backend;
-  r["mu"] = mu;
+  r["variant"] = v.name();
+  r["construction"] = to_string(v.construction);
+  r["construction_used"] = nullptr;  // the resolved construction, once the pipeline has run
+  r["backend"] = v.backend;
+  r["o_point"] = to_string(v.o_point);
+  r["mu"] = v.mu;
   return r;
 }
 
@@ -76,6 +81,7 @@ template <class FT>
 void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet& set, const PipelineResult<FT>& res,
           double ms_read, Clock::time_point t_start) {
   const auto& s = res.stats;
+  row["construction_used"] = to_string(res.construction);
   row["outcome"] = res.ok ? "success" : "failure";
   if (res.ok) row["failure"] = nullptr;
   else
@@ -107,7 +113,7 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
   // "certified" outright only if its edges are also exactly on the curves
   // (then the exact-mode checks pass as well: same edges, same domain).
   verify::VerifyOptions vo;
-  const bool doubles = req.backend == FloatBackend::name;
+  const bool doubles = req.variant.backend == FloatBackend::name;
   if (doubles) vo.conformance = verify::ConformanceMode::rounded;
   const verify::VerifyReport rep = verify::verify_mesh(exact, set, vo);
   const bool strictly_conforming = rep.conforms_exactly;
@@ -147,12 +153,17 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
   v["sj_log_hist"] = {{"lo", kHistLo}, {"per_decade", kHistPerDecade}, {"counts", hist},
                       {"nonpositive", nonpos}, {"below", below}};
   row["verify"] = v;
+  row["element_height_over_width"] = height_over_width_summary(curved_height_over_width(exact));
   if (!req.mesh_out.empty()) {
     const auto tw = Clock::now();
     try {
-      const std::string meta = "{\"backend\": \"" + req.backend + "\", \"mu\": \"" + req.mu + "\", \"input\": " +
-                               nlohmann::json(req.file).dump() + "}";
-      write_mesh(req.mesh_out, res.mesh, meta);
+      const nlohmann::ordered_json meta = {{"variant", req.variant.name()},
+                                           {"construction", to_string(res.construction)},
+                                           {"backend", req.variant.backend},
+                                           {"o_point", to_string(req.variant.o_point)},
+                                           {"mu", req.variant.mu},
+                                           {"input", req.file}};
+      write_mesh(req.mesh_out, res.mesh, meta.dump());
       nlohmann::json qj;
       qj["format"] = "bguard-quality";
       qj["min_scaled_jacobian"] = nlohmann::json::array();
@@ -169,19 +180,49 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
 
 }  // namespace
 
-std::string row_key(const std::string& dataset, const std::string& instance, const std::string& backend,
-                    const std::string& mu) {
-  return dataset + "/" + instance + "|" + backend + "|" + mu;
-}
-
 nlohmann::ordered_json failure_row(const std::string& dataset, const std::string& instance, const std::string& file,
-                                   const std::string& backend, const std::string& mu, const std::string& kind,
-                                   const std::string& reason) {
-  auto r = base_row(dataset, instance, file, backend, mu);
+                                   const Variant& variant, const std::string& kind, const std::string& reason) {
+  auto r = base_row(dataset, instance, file, variant);
   r["outcome"] = "failure";
   r["failure"] = {{"kind", kind}, {"step", nullptr}, {"step_number", nullptr}, {"reason", reason}};
   r["verify"] = {{"verdict", "not_run"}};
   return r;
+}
+
+std::vector<double> curved_height_over_width(const Mesh<Rational>& mesh) {
+  std::vector<int> base_edge(mesh.triangles.size(), 0);
+  for (const auto& ce : mesh.curve_edges)
+    if (ce.triangle >= 0 && std::size_t(ce.triangle) < base_edge.size()) base_edge[std::size_t(ce.triangle)] = ce.edge;
+  std::vector<double> out;
+  for (std::size_t t = 0; t < mesh.triangles.size() && t < mesh.curved.size(); ++t) {
+    if (mesh.curved[t] != 1) continue;
+    const auto& tri = mesh.triangles[t];
+    const int e = base_edge[t];
+    const Vec2<double> a = convert<double>(mesh.vertices[std::size_t(tri[std::size_t(e)])]);
+    const Vec2<double> b = convert<double>(mesh.vertices[std::size_t(tri[std::size_t((e + 1) % 3)])]);
+    const Vec2<double> c = convert<double>(mesh.vertices[std::size_t(tri[std::size_t((e + 2) % 3)])]);
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    // distance(c, ab) / |ab| = |cross(b - a, c - a)| / |ab|^2
+    const double cross = dx * (c.y - a.y) - dy * (c.x - a.x);
+    out.push_back(len2 > 0 ? std::abs(cross) / len2 : std::numeric_limits<double>::infinity());
+  }
+  return out;
+}
+
+nlohmann::ordered_json height_over_width_summary(const std::vector<double>& hw) {
+  nlohmann::ordered_json s;
+  if (hw.empty()) {
+    s["max"] = nullptr;
+    s["mean"] = nullptr;
+  } else {
+    double sum = 0;
+    for (double x : hw) sum += x;
+    s["max"] = num(*std::max_element(hw.begin(), hw.end()));
+    s["mean"] = num(sum / double(hw.size()));
+  }
+  s["count"] = hw.size();
+  return s;
 }
 
 void maybe_inject_fault(const std::string& instance) {
@@ -201,21 +242,21 @@ void maybe_inject_fault(const std::string& instance) {
 nlohmann::ordered_json run_one(const WorkerRequest& req) {
   const auto t_start = Clock::now();
   maybe_inject_fault(req.instance);
-  auto row = base_row(req.dataset, req.instance, req.file, req.backend, req.mu);
-  const auto mu = parse_decimal(req.mu);
+  auto row = base_row(req.dataset, req.instance, req.file, req.variant);
+  const auto mu = parse_decimal(req.variant.mu);
   if (!mu || *mu <= 0) {
-    auto f = failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "usage", "mu must be a positive number");
+    auto f = failure_row(req.dataset, req.instance, req.file, req.variant, "usage", "mu must be a positive number");
     return f;
   }
-  if (!with_backend(req.backend, [](auto) {}))
-    return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "usage", "unknown backend");
+  if (!with_backend(req.variant.backend, [](auto) {}))
+    return failure_row(req.dataset, req.instance, req.file, req.variant, "usage", "unknown backend");
   CurveSet set;
   try {
     set = read_curves(req.file);
   } catch (const IoError& e) {
-    return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "io", e.what());
+    return failure_row(req.dataset, req.instance, req.file, req.variant, "io", e.what());
   } catch (const InputError& e) {
-    auto f = failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "input", e.what());
+    auto f = failure_row(req.dataset, req.instance, req.file, req.variant, "input", e.what());
     f["failure"]["step"] = step_name(Step::input);
     f["failure"]["step_number"] = 0;
     return f;
@@ -223,12 +264,14 @@ nlohmann::ordered_json run_one(const WorkerRequest& req) {
   const double ms_read = ms_since(t_start);
   PipelineOptions opt;
   opt.mu = *mu;
+  opt.construction = req.variant.construction;
+  opt.o_point = req.variant.o_point;
   try {
-    with_backend(req.backend, [&](auto b) { fill(row, req, set, run_pipeline<decltype(b)>(set, opt), ms_read, t_start); });
+    with_backend(req.variant.backend, [&](auto b) { fill(row, req, set, run_pipeline<decltype(b)>(set, opt), ms_read, t_start); });
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
-    return failure_row(req.dataset, req.instance, req.file, req.backend, req.mu, "internal", e.what());
+    return failure_row(req.dataset, req.instance, req.file, req.variant, "internal", e.what());
   }
   return row;
 }

@@ -1,16 +1,25 @@
-// One run, in the worker process: read the instance, mesh it with one backend
-// and mu (backends/pipeline.hpp), verify the output exactly (verify/), and
-// describe it as one bguard-run v1 row (harness/README.md).
+// One run, in the worker process: read the instance, mesh it with one variant
+// (construction, backend, o-point, mu; backends/variant.hpp, backends/pipeline.hpp),
+// verify the output exactly (verify/), and describe it as one bguard-run v2 row
+// (harness/README.md).
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "backends/variant.hpp"
+#include "core/mesh.hpp"
+
 namespace bguard::harness {
 
+/// The row format written by this harness (harness/README.md).
+inline constexpr int kRowVersion = 2;
+
 struct WorkerRequest {
-  std::string dataset, instance, file, backend, mu;
+  std::string dataset, instance, file;
+  Variant variant;  ///< construction, backend, o-point and mu of the run
   std::string mesh_out;  ///< if set and meshing succeeds: write the mesh here and per-element quality to mesh_out + ".quality.json"
 };
 
@@ -30,14 +39,20 @@ void maybe_inject_fault(const std::string& instance);
 /// std::bad_alloc propagates (the caller exits with kWorkerOutOfMemory).
 nlohmann::ordered_json run_one(const WorkerRequest& req);
 
-/// Row key, as Task::key(): "DATASET/INSTANCE|BACKEND|MU".
-std::string row_key(const std::string& dataset, const std::string& instance, const std::string& backend,
-                    const std::string& mu);
-
 /// A failure row for a run whose worker produced no row (crash, timeout, oom).
+/// Its "construction_used" is null (the run did not get far enough to tell).
 nlohmann::ordered_json failure_row(const std::string& dataset, const std::string& instance, const std::string& file,
-                                   const std::string& backend, const std::string& mu, const std::string& kind,
-                                   const std::string& reason);
+                                   const Variant& variant, const std::string& kind, const std::string& reason);
+
+/// Height over width of every curved element (mesh.curved[t] == 1), in triangle
+/// order: with base edge a->b the triangle edge on the curve (the curve edge of
+/// t, edge 0 if the mesh lists none for it) and c the opposite corner,
+/// distance(c, line ab) / |ab|, in doubles (statistics, not a certificate).
+std::vector<double> curved_height_over_width(const Mesh<Rational>& mesh);
+
+/// {"max", "mean", "count"} of curved_height_over_width (max and mean null when
+/// there is no curved element): the row's "element_height_over_width".
+nlohmann::ordered_json height_over_width_summary(const std::vector<double>& hw);
 
 /// Fig. 21's logarithmic histogram layout: bins of log10(scaled Jacobian) from
 /// kHistLo to 0, kHistPerDecade bins per decade; values <= 0 and below 10^kHistLo

@@ -2,7 +2,8 @@
 // hangs or exhausts its memory limit becomes one failure row each while the
 // rest completes; SIGKILL of the driver mid-run plus a resume gives the same
 // rows as an uninterrupted run; 3 shards merged equal one unsharded run
-// (modulo timings). Runs the real binary (fork/exec workers) on small
+// (modulo timings); two constructions on one instance are two rows, both
+// skipped on resume, and v1 rows resume as bg. Runs the real binary (fork/exec workers) on small
 // fixtures so that the whole suite stays within seconds.
 #include <gtest/gtest.h>
 
@@ -83,6 +84,20 @@ TEST_F(BenchCli, OneVerifiedRowPerRunWithContextHeader) {
     EXPECT_EQ(r["outcome"], "success") << k;
     EXPECT_EQ(r["dataset"], "small");
     for (const char* f : {"instance", "backend", "mu", "counts", "verify"}) EXPECT_TRUE(r.contains(f)) << k << " " << f;
+    // bguard-run v2: the variant (default construction auto, resolved to bg on polynomial input).
+    const std::string backend = r["backend"].get<std::string>();
+    EXPECT_EQ(r["version"], 2) << k;
+    EXPECT_EQ(r["variant"], "auto/" + backend) << k;
+    EXPECT_EQ(k, "small/" + r["instance"].get<std::string>() + "|auto/" + backend + "|" + r["mu"].get<std::string>());
+    EXPECT_EQ(r["construction"], "auto") << k;
+    EXPECT_EQ(r["construction_used"], "bg") << k;
+    EXPECT_EQ(r["o_point"], "midpoint") << k;
+    const json& hw = r["element_height_over_width"];
+    EXPECT_EQ(hw["count"], r["counts"]["curved_elements"]) << k;
+    EXPECT_GT(hw["mean"].get<double>(), 0.0) << k;
+    EXPECT_GE(hw["max"].get<double>(), hw["mean"].get<double>()) << k;
+    if (r.contains("mesh_file"))
+      EXPECT_NE(r["mesh_file"].get<std::string>().find(".auto." + backend + ".mu"), std::string::npos) << k;
     EXPECT_TRUE(r["counts"].contains("bisections_step1") && r["counts"].contains("curved_elements"));
     EXPECT_TRUE(r["verify"].contains("min_det_lower_bound") && r["verify"].contains("degenerate_in_double"));
     if (r["backend"] == "exact") EXPECT_EQ(r["verify"]["verdict"], "certified") << k;
@@ -211,6 +226,70 @@ TEST_F(BenchCli, ThreeShardsMergedEqualOneUnshardedRun) {
   // Saved meshes travel with the merge.
   for (const auto& [k, r] : normalized(root / "merged"))
     if (r.contains("mesh_file")) EXPECT_TRUE(fs::exists(root / "merged" / r["mesh_file"].get<std::string>())) << k;
+}
+
+TEST_F(BenchCli, TwoConstructionsGiveTwoRowsAndResumeSkipsBoth) {
+  const fs::path ds = root / "two";
+  fs::create_directories(ds);
+  fs::copy_file(dataset / "fig3_cubic.json", ds / "fig3_cubic.json");
+  const fs::path out = root / "two_out";
+  const std::string args = "bench run --datasets " + ds.string() + " --out " + out.string() +
+                           " --constructions bg,rbg --backends exact --mu 1e-2 --jobs 2 --timeout 60 --no-progress";
+  const CliRun r = bguard(args);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = normalized(out);
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_TRUE(rows.count("two/fig3_cubic|bg/exact|1e-2"));
+  ASSERT_TRUE(rows.count("two/fig3_cubic|rbg/exact|1e-2"));
+  const json& bg = rows.at("two/fig3_cubic|bg/exact|1e-2");
+  const json& rbg = rows.at("two/fig3_cubic|rbg/exact|1e-2");
+  EXPECT_EQ(bg["construction"], "bg");
+  EXPECT_EQ(bg["construction_used"], "bg");
+  EXPECT_EQ(bg["outcome"], "success");
+  EXPECT_EQ(rbg["construction"], "rbg");
+  EXPECT_EQ(rbg["variant"], "rbg/exact");
+  EXPECT_EQ(rbg["o_point"], "midpoint");
+  // Whatever the rbg construction does with a polynomial curve, the row says which one ran.
+  if (rbg["outcome"] == "success") EXPECT_EQ(rbg["construction_used"], "rbg");
+  const CliRun again = bguard(args);
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(normalized(out), rows);
+  std::ifstream in(out / "context.json");
+  const json ctx = json::parse(in);
+  ASSERT_EQ(ctx["sessions"].size(), 2u);
+  EXPECT_EQ(ctx["sessions"][1]["options"]["resumed_rows"], 2);
+  EXPECT_EQ(ctx["sessions"][1]["options"]["constructions"], json::array({"bg", "rbg"}));
+  EXPECT_EQ(ctx["sessions"][1]["options"]["variants"], json::array({"bg/exact|1e-2", "rbg/exact|1e-2"}));
+}
+
+TEST_F(BenchCli, VersionOneRowsResumeAsBg) {
+  const fs::path ds = root / "old";
+  fs::create_directories(ds);
+  fs::copy_file(dataset / "fig3_cubic.json", ds / "fig3_cubic.json");
+  const fs::path out = root / "old_out";
+  fs::create_directories(out);
+  std::ofstream(out / "runs.jsonl")
+      << R"({"format":"bguard-run","version":1,"key":"old/fig3_cubic|exact|1e-2","dataset":"old","instance":"fig3_cubic","backend":"exact","mu":"1e-2","outcome":"success"})"
+      << "\n";
+  const CliRun r = bguard("bench run --datasets " + ds.string() + " --out " + out.string() +
+                          " --constructions bg --backends exact,float --no-progress");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = normalized(out);
+  ASSERT_EQ(rows.size(), 2u) << "the v1 exact row counts as bg/exact; only bg/float ran";
+  EXPECT_EQ(rows.at("old/fig3_cubic|bg/exact|1e-2")["version"], 1);
+  EXPECT_EQ(rows.at("old/fig3_cubic|bg/float|1e-2")["version"], 2);
+}
+
+TEST(BenchUsage, UnknownConstructionListsTheValidOnes) {
+  const CliRun r = bguard("bench run --datasets /tmp --out /tmp/bguard_never --constructions bg,frob");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown construction 'frob' (auto, bg, rbg, rbg-conepair, rbg-visibility)"),
+            std::string::npos)
+      << r.output;
+  const CliRun o = bguard("bench run --datasets /tmp --out /tmp/bguard_never --o-points p1");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("unknown o-point 'p1' (midpoint, p0, below-w, below-half-w)"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists("/tmp/bguard_never/runs.jsonl"));
 }
 
 TEST(BenchUsage, BadArgumentsAreUsageErrors) {

@@ -1,5 +1,6 @@
 // Units of the harness: shard spec and assignment, memory sizes, row files
-// (torn last line), dataset folders with and without manifest.
+// (torn last line, v1 rows), dataset folders with and without manifest,
+// variants and keys, curved-element shape figures.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include "harness/instances.hpp"
 #include "harness/results.hpp"
 #include "harness/tasks.hpp"
+#include "harness/worker.hpp"
 
 namespace bguard::harness {
 namespace {
@@ -106,14 +108,99 @@ TEST(Datasets, ManifestNamesTheSetAndItsInstances) {
 
 TEST(Tasks, KeysOrderAndSavedMeshes) {
   std::vector<std::vector<Instance>> sets{{{"A", "i0", "/x/i0.json"}, {"A", "i1", "/x/i1.json"}}};
-  const auto t = make_tasks(sets, {"exact", "float"}, {"1e-1", "1e-2"}, 1);
+  const auto v = make_variants({ConstructionId::automatic}, {"exact", "float"}, {OPoint::midpoint}, {"1e-1", "1e-2"});
+  const auto t = make_tasks(sets, v, 1);
   ASSERT_EQ(t.size(), 8u);
-  EXPECT_EQ(t[0].key(), "A/i0|exact|1e-1");
-  EXPECT_EQ(t[3].key(), "A/i0|float|1e-2");
+  EXPECT_EQ(t[0].key(), "A/i0|auto/exact|1e-1");
+  EXPECT_EQ(t[3].key(), "A/i0|auto/float|1e-2");
+  EXPECT_EQ(t[4].key(), "A/i1|auto/exact|1e-1");
   EXPECT_TRUE(t[3].save_mesh);
   EXPECT_FALSE(t[4].save_mesh);
   sets.push_back(sets[0]);
-  EXPECT_THROW(make_tasks(sets, {"exact"}, {"1e-2"}, 0), IoError);
+  EXPECT_THROW(make_tasks(sets, v, 0), IoError);
+}
+
+TEST(Tasks, VariantsAreTheCrossProductAndBgTakesTheMidpointOnly) {
+  const auto v = make_variants({ConstructionId::bg, ConstructionId::rbg, ConstructionId::rbg_visibility},
+                               {"exact", "float"}, {OPoint::midpoint, OPoint::p0}, {"1e-2"});
+  std::vector<std::string> names;
+  for (const auto& x : v) names.push_back(x.name() + "|" + x.mu);
+  EXPECT_EQ(names, (std::vector<std::string>{"bg/exact|1e-2", "bg/float|1e-2", "rbg/exact|1e-2", "rbg/exact+o=p0|1e-2",
+                                             "rbg/float|1e-2", "rbg/float+o=p0|1e-2", "rbg-visibility/exact|1e-2",
+                                             "rbg-visibility/exact+o=p0|1e-2", "rbg-visibility/float|1e-2",
+                                             "rbg-visibility/float+o=p0|1e-2"}));
+  // bg alone with a non-default o only: still one bg run per backend and mu.
+  const auto only_p0 = make_variants({ConstructionId::bg}, {"exact"}, {OPoint::p0}, {"1e-1", "1e-2"});
+  ASSERT_EQ(only_p0.size(), 2u);
+  EXPECT_EQ(only_p0[0].name(), "bg/exact");
+  EXPECT_EQ(only_p0[1].mu, "1e-2");
+}
+
+TEST(Tasks, TwoConstructionsOnOneInstanceHaveDistinctKeysAndMeshFiles) {
+  const std::vector<std::vector<Instance>> sets{{{"A", "i0", "/x/i0.json"}}};
+  const auto t = make_tasks(
+      sets, make_variants({ConstructionId::rbg, ConstructionId::rbg_conepair}, {"float"}, {OPoint::p0}, {"1e-2"}), 1);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].key(), "A/i0|rbg/float+o=p0|1e-2");
+  EXPECT_EQ(t[1].key(), "A/i0|rbg-conepair/float+o=p0|1e-2");
+  EXPECT_EQ(mesh_file_name(t[0]), "i0.rbg.float.o-p0.mu1e-2.mesh.json");
+  EXPECT_EQ(mesh_file_name(t[1]), "i0.rbg-conepair.float.o-p0.mu1e-2.mesh.json");
+  const Task plain{{"A", "i0", "/x/i0.json"}, Variant{ConstructionId::rbg_visibility, "exact", "1e-3", OPoint::midpoint}};
+  EXPECT_EQ(mesh_file_name(plain), "i0.rbg-visibility.exact.mu1e-3.mesh.json");
+}
+
+TEST(Rows, FailureRowCarriesTheVariant) {
+  const auto r = failure_row("A", "i0", "/x/i0.json", Variant{ConstructionId::rbg, "float", "1e-2", OPoint::p0}, "crash",
+                             "boom");
+  EXPECT_EQ(r["format"], "bguard-run");
+  EXPECT_EQ(r["version"], 2);
+  EXPECT_EQ(r["key"], "A/i0|rbg/float+o=p0|1e-2");
+  EXPECT_EQ(r["variant"], "rbg/float+o=p0");
+  EXPECT_EQ(r["construction"], "rbg");
+  EXPECT_TRUE(r["construction_used"].is_null());
+  EXPECT_EQ(r["backend"], "float");
+  EXPECT_EQ(r["o_point"], "p0");
+  EXPECT_EQ(r["mu"], "1e-2");
+  EXPECT_EQ(r["failure"]["kind"], "crash");
+}
+
+TEST(Rows, VersionOneRowsAreReadAsBg) {
+  TempDir d;
+  const auto runs = (d.path / kRunsFile).string();
+  std::ofstream(runs) << R"({"format":"bguard-run","version":1,"key":"A/i0|float|1e-2","dataset":"A","instance":"i0","backend":"float","mu":"1e-2","outcome":"success"})"
+                      << "\n"
+                      << R"({"format":"bguard-run","version":2,"key":"A/i0|rbg/exact|1e-2","dataset":"A","instance":"i0","variant":"rbg/exact","construction":"rbg","construction_used":"rbg","backend":"exact","o_point":"midpoint","mu":"1e-2"})"
+                      << "\n";
+  const auto rows = read_rows(runs);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["key"], "A/i0|bg/float|1e-2");
+  EXPECT_EQ(rows[0]["variant"], "bg/float");
+  EXPECT_EQ(rows[0]["construction"], "bg");
+  EXPECT_EQ(rows[0]["construction_used"], "bg");
+  EXPECT_EQ(rows[0]["o_point"], "midpoint");
+  EXPECT_EQ(rows[1]["key"], "A/i0|rbg/exact|1e-2");  // v2 rows as they are
+  EXPECT_EQ(row_keys(rows), (std::set<std::string>{"A/i0|bg/float|1e-2", "A/i0|rbg/exact|1e-2"}));
+}
+
+TEST(Shape, HeightOverWidthOfCurvedElementsFromTheirCurveEdge) {
+  Mesh<Rational> m;
+  m.vertices = {{Rational(0), Rational(0)}, {Rational(2), Rational(0)}, {Rational(1), Rational(1)},
+                {Rational(0), Rational(1)}, {Rational(5), Rational(5)}};
+  m.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 4, 2}};
+  m.curved = {1, 1, 0};
+  // Triangle 1's curve edge is edge 2 (c->a: (0,1)->(0,0), length 1); its tip (2,0) is 2 away.
+  m.curve_edges = {CurveEdge{1, 2, 0, Rational(0), Rational(1)}};
+  const auto hw = curved_height_over_width(m);
+  ASSERT_EQ(hw.size(), 2u);
+  EXPECT_DOUBLE_EQ(hw[0], 0.5);  // no curve edge listed: edge 0, base (0,0)-(2,0), tip (1,1)
+  EXPECT_DOUBLE_EQ(hw[1], 2.0);
+  const auto s = height_over_width_summary(hw);
+  EXPECT_DOUBLE_EQ(s["max"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(s["mean"].get<double>(), 1.25);
+  EXPECT_EQ(s["count"], 2);
+  const auto none = height_over_width_summary({});
+  EXPECT_TRUE(none["max"].is_null() && none["mean"].is_null());
+  EXPECT_EQ(none["count"], 0);
 }
 
 }  // namespace
