@@ -54,7 +54,9 @@ def fig21(doc, df):
     sel, scope = (abcd, "the ABCD datasets") if len(abcd) else (df, "all datasets (no ABCD dataset in these results)")
     fig, ax = plt.subplots(figsize=(7, 3.2))
     any_data, lines = False, []
-    for b, colour in (("exact", "#1f6fb4"), ("float", "#e07b00")):
+    colours = ["#1f6fb4", "#e07b00", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"]
+    for i, b in enumerate(tables._variants(sel)):
+        colour = colours[i % len(colours)]
         h = tables.log_hist(sel[sel.outcome == "success"], b)
         if h is None:
             continue
@@ -90,9 +92,9 @@ def sample_meshes(doc, df, limit):
     if not len(d):
         doc.p("No saved meshes in these results (bguard bench run --save-meshes K keeps the first K per dataset).")
         return
-    # One per dataset and backend, at the default mu when present.
+    # One per dataset and variant, at the default mu when present.
     d = d.assign(_pref=(d.mu.map(tables._canon_mu) != "1e-2").astype(int)).sort_values(["_pref", "dataset", "instance"])
-    picks = d.groupby(["dataset", "backend"], sort=False).head(1).head(limit)
+    picks = d.groupby(["dataset", "variant"], sort=False).head(1).head(limit)
     norm = Normalize(vmin=0.0, vmax=1.0)
     for r in picks.itertuples(index=False):
         try:
@@ -109,7 +111,7 @@ def sample_meshes(doc, df, limit):
         if m is not None:
             fig.colorbar(m, ax=ax, shrink=0.6, label="scaled Jacobian")
         name = "mesh_" + "".join(ch if ch.isalnum() else "_" for ch in r.key)
-        doc.image(fig, name, f"{r.dataset}/{r.instance}, {r.backend}, mu {r.mu}: {int(r.elements)} elements "
+        doc.image(fig, name, f"{r.dataset}/{r.instance}, {r.variant}, mu {r.mu}: {int(r.elements)} elements "
                              f"({int(r.curved_elements)} curved), {r.verdict}; input curves red, iso-curves blue, "
                              f"elements coloured by scaled Jacobian.", dpi=100)
         plt.close(fig)
@@ -143,12 +145,12 @@ def report(dirs, out, kernels, title, mesh_limit):
     doc = Doc(title)
     doc.p(f"{len(df)} runs from {len(dirs)} results director{'y' if len(dirs) == 1 else 'ies'}; "
           f"datasets: {', '.join(dict.fromkeys(df.dataset.dropna())) or 'none'}; "
-          f"backends: {', '.join(dict.fromkeys(df.backend.dropna())) or 'none'}; "
+          f"variants: {', '.join(tables._variants(df)) or 'none'}; "
           f"mu: {', '.join(sorted(set(df.mu.dropna()), key=tables.mu_sort_key)) or 'none'}.")
     doc.h(1, "Run context")
     context_block(doc, contexts)
     doc.h(1, "Summary")
-    doc.table(tables.summary(df), "Outcome and exact certification (verify/) per backend; 'certified (rounded)': "
+    doc.table(tables.summary(df), "Outcome and exact certification (verify/) per variant; 'certified (rounded)': "
                                   "a float mesh certified with rounded conformance (its curve edges are the nearest "
                                   "doubles of the input curve pieces)", index=False)
     if len(df) == 0:
@@ -187,10 +189,21 @@ def report(dirs, out, kernels, title, mesh_limit):
               index=False)
     doc.h(1, "Fig. 21: scaled-Jacobian histogram (BG Sec. 5.2)")
     fig21(doc, df)
+    doc.h(1, "Construction comparison (RBG Sec. 3.3 and App. A)")
+    doc.p("Per dataset x construction x backend (x o-point, mu): 'used' is the construction the pipeline ran "
+          "(auto resolved). Success % and certified % (certified or certified with rounded conformance) over "
+          "all runs; the rest over successful runs: mean elements and bisections of steps 1 and 2, height/width "
+          "of the curved elements (distance of the tip from the curve chord over the chord length; max, and mean "
+          "over curved elements), the minimum scaled Jacobian, the mean MIPS distortion (weighted by elements) "
+          "and mean ms per step.")
+    doc.table(tables.construction_comparison(df), "construction comparison", index=False)
+    for line in tables.construction_claim(df):
+        doc.p(line)
     doc.h(1, "RBG timing table (RBG Sec. 5)")
-    doc.note("No rational backend exists yet (RBG 2022): the rows below are our polynomial backends on the "
-             "polynomial ABCD sets, mapped to RBG's step numbering (RBG steps 1+2 = our steps 1, 2, 4; RBG "
-             "steps 3+4 = our steps 3, 5), for orientation only; not comparable with the paper's rational runs.")
+    doc.note("RBG steps 1+2 = our ms.step1 + ms.step2, RBG steps 3+4 = our ms.step3 + ms.step4 + ms.step5; "
+             "means over the successful runs of the ABCD datasets per variant. The paper's runs are on the "
+             "ABCD sets with random weights in (0.1, 10) (rational) on a commodity laptop: variants on the "
+             "polynomial sets are for orientation only. Speed-up = paper seconds / our seconds.")
     doc.table(tables.rbg_timing(df), "mean seconds per instance", index=False)
     doc.h(1, "Sample meshes")
     sample_meshes(doc, df, mesh_limit)
@@ -213,7 +226,7 @@ def compare_report(base_dir, new_dir, out, fail_on_regression):
     doc.h(1, f"Outcome changes: {len(changes)} instances")
     doc.table(changes, "instances whose outcome, failure kind or verdict changed", index=False)
     doc.h(1, "All metrics")
-    doc.table(metrics, "per dataset x backend x mu: base, new, delta, ratio, flag", index=False)
+    doc.table(metrics, "per dataset x variant x mu: base, new, delta, ratio, flag", index=False)
     paths = doc.write(out, "compare")
     return paths, regressions
 

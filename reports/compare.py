@@ -2,7 +2,7 @@
 
 Noise rule (stated in the report):
   * outcomes are deterministic: any drop in the number of successful or of
-    certified runs of a (dataset, backend, mu) group is a REGRESSION, a rise is
+    certified runs of a (dataset, variant, mu) group is a REGRESSION, a rise is
     an improvement, and every instance whose outcome, failure kind or verdict
     changed is listed;
   * counts (elements, bisections) are deterministic: any change is reported as
@@ -64,12 +64,12 @@ def compare(base_df, new_df):
     """(metrics table, outcome changes table, number of regressions)."""
     base, new = _prep(base_df), _prep(new_df)
     rows, regressions = [], 0
-    groups = list(dict.fromkeys(list(zip(base.dataset, base.backend, base.mu)) +
-                                list(zip(new.dataset, new.backend, new.mu))))
+    groups = list(dict.fromkeys(list(zip(base.dataset, base.variant, base.mu)) +
+                                list(zip(new.dataset, new.variant, new.mu))))
     for ds, b, mu in groups:
-        gb = base[(base.dataset == ds) & (base.backend == b) & (base.mu == mu)]
-        gn = new[(new.dataset == ds) & (new.backend == b) & (new.mu == mu)]
-        head = {"dataset": ds, "backend": b, "mu": mu}
+        gb = base[(base.dataset == ds) & (base.variant == b) & (base.mu == mu)]
+        gn = new[(new.dataset == ds) & (new.variant == b) & (new.mu == mu)]
+        head = {"dataset": ds, "variant": b, "mu": mu}
         for label, fb, fn in (("runs", len(gb), len(gn)),
                               ("success", int((gb.outcome == "success").sum()), int((gn.outcome == "success").sum())),
                               ("certified", int((gb.verdict == "certified").sum()),
@@ -94,7 +94,7 @@ def compare(base_df, new_df):
             mb, mn = pair[col + "_b"].mean(), pair[col + "_n"].mean()
             rows.append({**head, "metric": label + " (mean, paired)", "base": mb, "new": mn, "delta": mn - mb,
                          "ratio": "" if g != g else f"{g:.3f}", "flag": flag})
-    metrics = pd.DataFrame(rows, columns=["dataset", "backend", "mu", "metric", "base", "new", "delta", "ratio", "flag"])
+    metrics = pd.DataFrame(rows, columns=["dataset", "variant", "mu", "metric", "base", "new", "delta", "ratio", "flag"])
     # Outcome changes, instance by instance.
     cols = ["key", "outcome", "failure_kind", "verdict", "reason"]
     m = base[cols].merge(new[cols], on="key", how="outer", suffixes=("_base", "_new"), indicator="side")

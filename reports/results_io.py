@@ -1,5 +1,6 @@
 """Reading bguard results directories (harness/README.md): context.json and
-runs.jsonl (one bguard-run v1 object per line) into one pandas DataFrame."""
+runs.jsonl (one bguard-run v2 object per line) into one pandas DataFrame.
+v1 rows (no "variant") are read as variant "bg/BACKEND", as the harness does."""
 import json
 import os
 import re
@@ -9,10 +10,11 @@ import pandas as pd
 STEP_MS = ["input_checks", "step1", "step2", "step3", "step4", "step5"]
 COUNTS = ["input_curves", "degree", "bisections_step1", "bisections_step2", "pieces", "curved_elements",
           "straight_elements", "elements", "vertices"]
-COLUMNS = (["key", "results", "dataset", "instance", "file", "backend", "mu", "outcome", "failure_kind",
+COLUMNS = (["key", "results", "dataset", "instance", "file", "variant", "construction", "construction_used",
+            "backend", "o_point", "mu", "outcome", "failure_kind",
             "failed_step", "failed_step_number", "reason", "verdict", "min_det_lower_bound",
-            "degenerate_in_double", "sj_min", "sj_median", "sj_mean", "econf_median", "econf_max",
-            "sj_hist", "mesh_file", "max_rss_mb", "worker_ms"]
+            "degenerate_in_double", "sj_min", "sj_median", "sj_mean", "econf_median", "econf_mean", "econf_max",
+            "hw_max", "hw_mean", "hw_count", "sj_hist", "mesh_file", "max_rss_mb", "worker_ms"]
            + ["ms_" + s for s in STEP_MS + ["pipeline", "verify", "total"]] + COUNTS)
 
 
@@ -35,6 +37,19 @@ def read_runs(path):
     return rows
 
 
+def upgrade_row(r):
+    """A bguard-run v1 row (no "variant", key DATASET/INSTANCE|BACKEND|MU) as the
+    v2 row of variant bg/BACKEND (v1 built BG elements only); other rows as they are."""
+    if "variant" in r or not all(isinstance(r.get(k), str) for k in ("dataset", "instance", "backend", "mu")):
+        return r
+    r = dict(r)
+    r["variant"] = "bg/" + r["backend"]
+    r["key"] = f"{r['dataset']}/{r['instance']}|{r['variant']}|{r['mu']}"
+    r["construction"] = r["construction_used"] = "bg"
+    r["o_point"] = "midpoint"
+    return r
+
+
 def flatten(r, results_dir):
     ms = r.get("ms") or {}
     counts = r.get("counts") or {}
@@ -42,15 +57,19 @@ def flatten(r, results_dir):
     fail = r.get("failure") or {}
     sj = v.get("scaled_jacobian") or {}
     ec = v.get("e_conf") or {}
+    hw = r.get("element_height_over_width") or {}
     out = {
         "key": r["key"], "results": results_dir, "dataset": r.get("dataset"), "instance": r.get("instance"),
-        "file": r.get("file"), "backend": r.get("backend"), "mu": str(r.get("mu")),
+        "file": r.get("file"), "variant": r.get("variant"), "construction": r.get("construction"),
+        "construction_used": r.get("construction_used"), "backend": r.get("backend"),
+        "o_point": r.get("o_point", "midpoint"), "mu": str(r.get("mu")),
         "outcome": r.get("outcome", "failure"), "failure_kind": fail.get("kind"), "failed_step": fail.get("step"),
         "failed_step_number": fail.get("step_number"), "reason": fail.get("reason"),
         "verdict": v.get("verdict", "not_run"), "min_det_lower_bound": v.get("min_det_lower_bound"),
         "degenerate_in_double": v.get("degenerate_in_double"), "sj_min": sj.get("min"),
         "sj_median": sj.get("median"), "sj_mean": sj.get("mean"), "econf_median": ec.get("median"),
-        "econf_max": ec.get("max"), "sj_hist": v.get("sj_log_hist"),
+        "econf_mean": ec.get("mean"), "econf_max": ec.get("max"), "hw_max": hw.get("max"),
+        "hw_mean": hw.get("mean"), "hw_count": hw.get("count"), "sj_hist": v.get("sj_log_hist"),
         "mesh_file": os.path.join(results_dir, r["mesh_file"]) if r.get("mesh_file") else None,
         "max_rss_mb": (r.get("worker") or {}).get("max_rss_mb"), "worker_ms": (r.get("worker") or {}).get("wall_ms"),
     }
@@ -76,6 +95,7 @@ def load(dirs):
         ctx["_dir"] = d
         contexts.append(ctx)
         for r in read_runs(os.path.join(d, "runs.jsonl")):
+            r = upgrade_row(r)
             if r["key"] in seen:
                 continue
             seen.add(r["key"])
@@ -83,7 +103,7 @@ def load(dirs):
     df = pd.DataFrame(recs, columns=COLUMNS)
     numeric = [c for c in COLUMNS if c.startswith("ms_")] + COUNTS + [
         "min_det_lower_bound", "degenerate_in_double", "sj_min", "sj_median", "sj_mean", "econf_median",
-        "econf_max", "max_rss_mb", "worker_ms", "failed_step_number"]
+        "econf_mean", "econf_max", "hw_max", "hw_mean", "hw_count", "max_rss_mb", "worker_ms", "failed_step_number"]
     for c in numeric:
         df[c] = pd.to_numeric(df[c], errors="coerce")
     return df, contexts

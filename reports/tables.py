@@ -1,6 +1,9 @@
 """The papers' tables computed from a runs DataFrame (results_io.load), each
 with the published numbers beside ours (paper.py). Every function accepts an
-empty frame and returns an empty or placeholder table rather than failing."""
+empty frame and returns an empty or placeholder table rather than failing.
+Runs are grouped by variant ("bg/exact", "rbg-visibility/float+o=p0", ...,
+backends/variant.hpp); the BG paper's numbers stand beside the variants that
+built BG elements (construction bg, or auto resolved to bg)."""
 import numpy as np
 import pandas as pd
 
@@ -8,11 +11,48 @@ import paper
 from results_io import paper_dataset
 
 BACKENDS = ["exact", "float"]
+CONSTRUCTIONS = ["auto", "bg", "rbg", "rbg-conepair", "rbg-visibility"]
+O_POINTS = ["midpoint", "p0", "below-w", "below-half-w"]
+APPENDIX_A = ["rbg-conepair", "rbg-visibility"]  # RBG App. A: "less tall elements", fewer bisections than rbg
+# Placeholders so that the paper-only tables keep their columns on empty results.
+BG_VARIANTS = ["bg/exact", "bg/float"]
 
 
-def _backends(df):
-    seen = list(dict.fromkeys(df["backend"].dropna()))
-    return [b for b in BACKENDS if b in seen] + [b for b in seen if b not in BACKENDS]
+def _rank(xs, x):
+    return xs.index(x) if x in xs else len(xs)
+
+
+def split_variant(name):
+    """'rbg/float+o=p0' -> ('rbg', 'float', 'p0'); a bare backend is ('auto', name, 'midpoint')."""
+    if not isinstance(name, str):
+        return (None, None, None)
+    rest, _, o = name.partition("+o=")
+    c, b = rest.split("/", 1) if "/" in rest else ("auto", rest)
+    return c, b, o or "midpoint"
+
+
+def variant_sort_key(name):
+    c, b, o = split_variant(name)
+    return (_rank(CONSTRUCTIONS, c), c or "", _rank(BACKENDS, b), b or "", _rank(O_POINTS, o), o or "")
+
+
+def _variants(df, placeholder=None):
+    seen = sorted(set(df["variant"].dropna()), key=variant_sort_key) if len(df) else []
+    return seen or list(placeholder or [])
+
+
+def bg_backend(df, variant):
+    """The BG paper's backend for a variant whose runs built BG elements
+    (construction bg, or auto with every resolved construction bg), else None."""
+    c, b, o = split_variant(variant)
+    if b not in BACKENDS or o != "midpoint":
+        return None
+    if c == "bg":
+        return b
+    if c == "auto":
+        used = set(df[df.variant == variant].construction_used.dropna()) if len(df) else set()
+        return b if used <= {"bg"} else None
+    return None
 
 
 def mu_sort_key(mu):
@@ -23,17 +63,17 @@ def mu_sort_key(mu):
 
 
 def summary(df):
-    """Per backend: runs, success, failures by kind, certified, verified share.
+    """Per variant: runs, success, failures by kind, certified, verified share.
     "certified (rounded)": float meshes certified with rounded conformance (curve
     edges are the nearest doubles of the input curve pieces, not the pieces)."""
     rows = []
-    for b in _backends(df):
-        d = df[df.backend == b]
+    for b in _variants(df):
+        d = df[df.variant == b]
         ok = d[d.outcome == "success"]
         cert = int((d.verdict == "certified").sum())
         cert_r = int((d.verdict == "certified_rounded").sum())
         kinds = d[d.outcome != "success"].failure_kind.fillna("?").value_counts()
-        rows.append({"backend": b, "runs": len(d), "success": len(ok), "failure": len(d) - len(ok),
+        rows.append({"variant": b, "runs": len(d), "success": len(ok), "failure": len(d) - len(ok),
                      "failure kinds": ", ".join(f"{k} {v}" for k, v in kinds.items()) or "–",
                      "certified": cert,
                      "certified (rounded)": cert_r,
@@ -43,15 +83,17 @@ def summary(df):
 
 
 def table1(df):
-    """BG Table 1: failure / success / total (and certified) per dataset x backend,
-    ours next to the paper's where the dataset is one of A-D."""
+    """BG Table 1: failure / success / total (and certified) per dataset x variant,
+    ours next to the paper's where the dataset is one of A-D and the variant
+    built BG elements."""
     rows = []
     datasets = list(dict.fromkeys(df["dataset"].dropna()))
-    for b in _backends(df):
+    for var in _variants(df):
+        b = bg_backend(df, var)
         for meas in ("Failure", "Success", "Total", "Certified", "Certified (rounded)"):
-            row = {"backend": b, "": meas}
+            row = {"variant": var, "": meas}
             for ds in datasets:
-                d = df[(df.backend == b) & (df.dataset == ds)]
+                d = df[(df.variant == var) & (df.dataset == ds)]
                 if meas == "Failure":
                     v = int((d.outcome != "success").sum())
                 elif meas == "Success":
@@ -64,7 +106,7 @@ def table1(df):
                     v = int((d.verdict == "certified_rounded").sum())
                 row[(ds, "ours")] = v
                 pd_ = paper_dataset(ds)
-                pub = paper.TABLE1.get(b, {}).get(pd_) if pd_ else None
+                pub = paper.TABLE1.get(b, {}).get(pd_) if (pd_ and b) else None
                 if pub is None:
                     row[(ds, "paper")] = "–"
                 else:
@@ -80,7 +122,7 @@ def table1(df):
 
 
 def failures_by_step(df, clipart_only=True):
-    """BG Table 2: failures by step per backend. With clipart_only, only datasets
+    """BG Table 2: failures by step per variant. With clipart_only, only datasets
     whose name contains 'clipart'; returns (table, have_clipart)."""
     d = df[df.dataset.fillna("").str.lower().str.contains("clipart")] if clipart_only else df
     have = len(d) > 0
@@ -89,20 +131,21 @@ def failures_by_step(df, clipart_only=True):
     rows = []
     for lab in labels:
         row = {"": lab}
-        for b in BACKENDS:
-            x = d[d.backend == b]
+        for v in _variants(df, BG_VARIANTS):
+            b = bg_backend(df, v)
+            x = d[d.variant == v]
             if lab == "Success":
-                v = int((x.outcome == "success").sum())
+                n = int((x.outcome == "success").sum())
             elif lab == "Total":
-                v = len(x)
+                n = len(x)
             elif lab == "Input":
-                v = int(((x.outcome != "success") & (x.failed_step_number == 0)).sum())
+                n = int(((x.outcome != "success") & (x.failed_step_number == 0)).sum())
             elif lab.startswith("Step"):
-                v = int(((x.outcome != "success") & (x.failed_step_number == int(lab[6]))).sum())
+                n = int(((x.outcome != "success") & (x.failed_step_number == int(lab[6]))).sum())
             else:
-                v = int(((x.outcome != "success") & x.failure_kind.isin(["crash", "timeout", "oom", "internal"])).sum())
-            row[(b, "ours")] = v if have else "–"
-            row[(b, "paper")] = paper.TABLE2[b].get(lab, "–") if clipart_only else "–"
+                n = int(((x.outcome != "success") & x.failure_kind.isin(["crash", "timeout", "oom", "internal"])).sum())
+            row[(v, "ours")] = n if have else "–"
+            row[(v, "paper")] = paper.TABLE2[b].get(lab, "–") if (clipart_only and b) else "–"
         rows.append(row)
     out = pd.DataFrame(rows)
     out.columns = pd.MultiIndex.from_tuples([c if isinstance(c, tuple) else (c, "") for c in out.columns])
@@ -125,20 +168,23 @@ def _step_means(d):
 
 
 def table3(df):
-    """BG Table 3: mean ms per step by size bucket x backend over successful
-    runs, with the paper's numbers; also the per-bucket run counts."""
+    """BG Table 3: mean ms per step by size bucket x variant over successful
+    runs, with the paper's numbers (for the variants that built BG elements);
+    also the per-bucket run counts."""
     d = df[df.outcome == "success"].copy()
     d["bucket"] = d.input_curves.map(size_bucket)
     rows = {r: {} for r in paper.TABLE3_ROWS + ["(runs)", "(input checks)", "(verify)"]}
-    for b in BACKENDS:
+    for b in _variants(df, BG_VARIANTS):
+        pb = bg_backend(df, b)
         for k in paper.TABLE3_BUCKETS:
-            x = d[(d.backend == b) & (d.bucket == k)]
+            x = d[(d.variant == b) & (d.bucket == k)]
             ours = _step_means(x) if len(x) else [float("nan")] * 5
-            for r, v, pv in zip(paper.TABLE3_ROWS, ours, paper.TABLE3[b][k]):
+            published = paper.TABLE3[pb][k] if pb else ["–"] * 5
+            for r, v, pv in zip(paper.TABLE3_ROWS, ours, published):
                 rows[r][(b, f"~{k}", "ours")] = v
                 rows[r][(b, f"~{k}", "paper")] = pv
             rows["(runs)"][(b, f"~{k}", "ours")] = len(x)
-            rows["(runs)"][(b, f"~{k}", "paper")] = "hundreds"
+            rows["(runs)"][(b, f"~{k}", "paper")] = "hundreds" if pb else "–"
             rows["(input checks)"][(b, f"~{k}", "ours")] = x.ms_input_checks.mean() if len(x) else float("nan")
             rows["(input checks)"][(b, f"~{k}", "paper")] = "–"
             rows["(verify)"][(b, f"~{k}", "ours")] = x.ms_verify.mean() if len(x) else float("nan")
@@ -150,12 +196,12 @@ def table3(df):
 
 
 def timing_by_dataset(df):
-    """Mean ms per step for each dataset x backend (successful runs)."""
+    """Mean ms per step for each dataset x variant (successful runs)."""
     d = df[df.outcome == "success"]
     rows = []
-    for (ds, b), x in d.groupby(["dataset", "backend"], sort=False):
+    for (ds, b), x in d.groupby(["dataset", "variant"], sort=False):
         s = _step_means(x)
-        rows.append({"dataset": ds, "backend": b, "runs": len(x), "curves (mean)": x.input_curves.mean(),
+        rows.append({"dataset": ds, "variant": b, "runs": len(x), "curves (mean)": x.input_curves.mean(),
                      "step (1)": s[0], "step (2)": s[1], "step (3)": s[2], "steps (4)+(5)": s[3], "total": s[4],
                      "verify": x.ms_verify.mean(), "elements (mean)": x.elements.mean()})
     return pd.DataFrame(rows)
@@ -163,14 +209,14 @@ def timing_by_dataset(df):
 
 def mu_table(df):
     """BG Sec. 5.6: total elements and % degenerate in double, per mu (and
-    backend), over successful runs; the paper's row beside."""
+    variant), over successful runs; the paper's row beside."""
     d = df[df.outcome == "success"]
     mus = sorted(set(df.mu.dropna()) | set(paper.MU_TABLE), key=mu_sort_key)
     rows = []
-    for b in _backends(df):
-        x = d[d.backend == b]
+    for b in _variants(df):
+        x = d[d.variant == b]
         for label in ("instances", "total elements", "degenerate in double"):
-            row = {"backend": b, "": label}
+            row = {"variant": b, "": label}
             for mu in mus:
                 y = x[x.mu == mu]
                 if label == "instances":
@@ -182,7 +228,7 @@ def mu_table(df):
                     row[mu] = f"{100.0 * y.degenerate_in_double.sum() / tot:.2f}%" if len(y) and tot else "–"
             rows.append(row)
     for label, idx in (("total elements", 0), ("degenerate in double", 1)):
-        row = {"backend": "paper (clipart, 1000 inputs)", "": label}
+        row = {"variant": "paper (clipart, 1000 inputs)", "": label}
         for mu in mus:
             v = paper.MU_TABLE.get(_canon_mu(mu))
             row[mu] = "–" if v is None else (f"{v[0] / 1e3:.0f}K" if idx == 0 else f"{v[1]:.2f}%")
@@ -202,29 +248,132 @@ def _canon_mu(mu):
     return mu
 
 
+RBG_STEPS = (("Steps 1+2", "Steps 1+2 (rational elements)", ["ms_step1", "ms_step2"]),
+             ("Steps 3+4", "Steps 3+4 (linear elements)", ["ms_step3", "ms_step4", "ms_step5"]))
+
+
 def rbg_timing(df):
-    """RBG Sec. 5 table shape: mean seconds of 'steps 1+2' (our steps 1, 2 and 4:
-    curves and curved elements) and 'steps 3+4' (our steps 3 and 5: triangulation
-    and straight elements) per ABCD dataset and backend."""
+    """RBG Sec. 5 timing table: mean seconds per instance of 'steps 1+2'
+    (ms.step1 + ms.step2) and 'steps 3+4' (ms.step3 + ms.step4 + ms.step5) per
+    ABCD dataset and variant over successful runs, the paper's numbers
+    (paper.RBG_TIMING) beside, and the speed-up paper / ours."""
     d = df[df.outcome == "success"]
-    rows = []
-    for label, cols in (("Steps 1+2 (curved elements)", ["ms_step1", "ms_step2", "ms_step4"]),
-                        ("Steps 3+4 (linear elements)", ["ms_step3", "ms_step5"])):
-        for b in _backends(df):
-            row = {"": label, "source": f"ours, {b} (polynomial)"}
+    d = d[d.dataset.map(paper_dataset).notna()] if len(d) else d
+    variants = _variants(d)
+    ours, rows = {}, []
+    for label, pk, cols in RBG_STEPS:
+        for v in variants:
+            row = {"": label, "source": f"ours, {v}"}
             for k in "ABCD":
-                x = d[(d.backend == b) & (d.dataset.map(paper_dataset) == k)]
-                row[k] = float(x[cols].sum(axis=1).mean() / 1e3) if len(x) else float("nan")
+                x = d[(d.variant == v) & (d.dataset.map(paper_dataset) == k)]
+                row[k] = float(x[cols].sum(axis=1, min_count=len(cols)).mean() / 1e3) if len(x) else float("nan")
+            ours[(label, v)] = row
             rows.append(row)
-        pk = "Steps 1+2 (rational elements)" if "1+2" in label else "Steps 3+4 (linear elements)"
-        rows.append({"": label, "source": "paper (rational, laptop)", **paper.RBG_TIMING[pk]})
-    return pd.DataFrame(rows)
+        rows.append({"": label, "source": "paper (rational ABCD, laptop)", **paper.RBG_TIMING[pk]})
+    for label, pk, _ in RBG_STEPS:
+        for v in variants:
+            row = {"": label, "source": f"speed-up paper / ours, {v}"}
+            for k in "ABCD":
+                o = ours[(label, v)][k]
+                row[k] = paper.RBG_TIMING[pk][k] / o if o == o and o > 0 else float("nan")
+            rows.append(row)
+    return pd.DataFrame(rows, columns=["", "source", "A", "B", "C", "D"])
 
 
-def log_hist(df, backend=None):
-    """Aggregated Fig. 21 histogram: (bin edges in log10, counts, nonpositive, below)."""
+def _weighted_mean(values, weights):
+    v = pd.to_numeric(values, errors="coerce")
+    w = pd.to_numeric(weights, errors="coerce")
+    ok = v.notna() & w.notna() & (w > 0)
+    return float((v[ok] * w[ok]).sum() / w[ok].sum()) if ok.any() else float("nan")
+
+
+CC_COLUMNS = ["dataset", "construction", "used", "backend", "o-point", "mu", "runs", "success %", "certified %",
+              "elements", "bisections (1)", "bisections (2)", "h/w max", "h/w mean", "min scaled Jacobian",
+              "MIPS mean", "ms step1", "ms step2", "ms step3", "ms step4", "ms step5"]
+
+
+def construction_comparison(df):
+    """RBG Sec. 3.3 vs. App. A: per dataset x construction x backend (x o-point,
+    mu). Over all runs: success % and certified % (certified or
+    certified_rounded). Over successful runs: mean elements and bisections of
+    steps 1 and 2; element height/width of the curved elements (max; mean
+    weighted by curved elements); the minimum scaled Jacobian; the mean MIPS
+    distortion (verify e_conf mean, weighted by elements); mean ms per step."""
+    rows = []
+    if not len(df):
+        return pd.DataFrame(rows, columns=CC_COLUMNS)
+    order = {ds: i for i, ds in enumerate(dict.fromkeys(df.dataset.dropna()))}
+    groups = sorted(df.groupby(["dataset", "variant", "mu"], sort=False).groups.keys(),
+                    key=lambda g: (order.get(g[0], 0), variant_sort_key(g[1]), mu_sort_key(g[2])))
+    for ds, v, mu in groups:
+        x = df[(df.dataset == ds) & (df.variant == v) & (df.mu == mu)]
+        ok = x[x.outcome == "success"]
+        c, b, o = split_variant(v)
+        cert = int(x.verdict.isin(["certified", "certified_rounded"]).sum())
+        used = ", ".join(sorted(set(ok.construction_used.dropna()))) or "–"
+        row = {"dataset": ds, "construction": c, "used": used, "backend": b, "o-point": o, "mu": mu, "runs": len(x),
+               "success %": 100.0 * len(ok) / len(x), "certified %": 100.0 * cert / len(x)}
+        row["elements"] = ok.elements.mean() if len(ok) else float("nan")
+        row["bisections (1)"] = ok.bisections_step1.mean() if len(ok) else float("nan")
+        row["bisections (2)"] = ok.bisections_step2.mean() if len(ok) else float("nan")
+        row["h/w max"] = ok.hw_max.max() if len(ok) else float("nan")
+        row["h/w mean"] = _weighted_mean(ok.hw_mean, ok.hw_count)
+        row["min scaled Jacobian"] = ok.sj_min.min() if len(ok) else float("nan")
+        row["MIPS mean"] = _weighted_mean(ok.econf_mean, ok.elements)
+        for k in range(1, 6):
+            row[f"ms step{k}"] = ok[f"ms_step{k}"].mean() if len(ok) else float("nan")
+        rows.append(row)
+    return pd.DataFrame(rows, columns=CC_COLUMNS)
+
+
+def construction_claim(df):
+    """Lines stating, from the data, whether the App. A constructions give less
+    tall elements and fewer bisections than rbg (RBG App. A). Compared on the
+    runs successful under both rbg and the App. A construction with the same
+    dataset, instance, backend, o-point and mu: height/width mean of the curved
+    elements (weighted by curved elements) and the total bisections of steps 1+2.
+    The first line is the verdict."""
+    ok = df[df.outcome == "success"] if len(df) else df
+    if len(ok):
+        ok = ok.assign(_c=ok.variant.map(lambda v: split_variant(v)[0]),
+                       _rest=ok.variant.map(lambda v: "/".join(split_variant(v)[1:])),
+                       _bis=ok.bisections_step1 + ok.bisections_step2)
+    details, yes, no = [], [], []
+    on = ["dataset", "instance", "_rest", "mu"]
+    base = ok[ok._c == "rbg"] if len(ok) else ok
+    for c in APPENDIX_A:
+        alt = ok[ok._c == c] if len(ok) else ok
+        if not len(alt) or not len(base):
+            continue
+        p = base[on + ["hw_mean", "hw_count", "_bis"]].merge(alt[on + ["hw_mean", "hw_count", "_bis"]], on=on,
+                                                             suffixes=("_rbg", "_alt"))
+        if not len(p):
+            continue
+        h_rbg, h_alt = _weighted_mean(p.hw_mean_rbg, p.hw_count_rbg), _weighted_mean(p.hw_mean_alt, p.hw_count_alt)
+        b_rbg, b_alt = int(p._bis_rbg.sum()), int(p._bis_alt.sum())
+        taller = "less tall" if h_alt < h_rbg else ("as tall" if h_alt == h_rbg else "taller")
+        fewer = "fewer" if b_alt < b_rbg else ("as many" if b_alt == b_rbg else "more")
+        details.append(f"{c} vs rbg over {len(p)} run{'s' if len(p) != 1 else ''} successful under both: element height/width mean "
+                       f"{h_alt:.3g} vs {h_rbg:.3g} ({taller}), bisections of steps 1+2 {b_alt} vs {b_rbg} ({fewer}).")
+        (yes if (taller == "less tall" and fewer == "fewer") else no).append(c)
+    if not yes and not no:
+        return ["Claim of RBG App. A (rbg-conepair and rbg-visibility give less tall elements and fewer bisections "
+                "than rbg): not testable on these results (no instance meshed successfully by both rbg and an "
+                "App. A construction)."]
+    verdict = "Claim of RBG App. A (less tall elements and fewer bisections than rbg): "
+    parts = []
+    if yes:
+        parts.append("supported by the data for " + ", ".join(yes))
+    if no:
+        parts.append("not supported for " + ", ".join(no))
+    return [verdict + "; ".join(parts) + "."] + details
+
+
+def log_hist(df, variant=None):
+    """Aggregated Fig. 21 histogram of one variant (all when None):
+    (bin edges in log10, counts, nonpositive, below)."""
     counts, lo, per, nonpos, below = None, None, None, 0, 0
-    d = df if backend is None else df[df.backend == backend]
+    d = df if variant is None else df[df.variant == variant]
     for h in d.sj_hist.dropna():
         c = np.asarray(h["counts"], float)
         if counts is None:

@@ -1,6 +1,7 @@
 """Unit tests of reports/ on small frozen results sets (tests/reports/data):
-empty, all-failed, mixed backends (ABCD names, two mus, a torn last line), and
-a changed copy of mixed for --compare."""
+empty, all-failed, mixed backends (ABCD names, two mus, a torn last line; v1
+rows, read as bg), a changed copy of mixed for --compare, and constructions
+(v2 rows: rbg vs. the RBG App. A constructions, auto, o = p0, one v1 row)."""
 import os
 import re
 import sys
@@ -32,12 +33,13 @@ def test_load_skips_torn_line_and_reads_context():
     assert run_wall_seconds(ctx[0]) == 12.5
 
 
-@pytest.mark.parametrize("name", ["empty", "all_failed", "mixed"])
+@pytest.mark.parametrize("name", ["empty", "all_failed", "mixed", "constructions"])
 def test_report_writes_markdown_and_self_contained_html(tmp_path, name):
     assert bguard_report.main([d(name), "--out", str(tmp_path)]) == 0
     md = (tmp_path / "report.md").read_text()
     html = (tmp_path / "report.html").read_text()
-    for title in ("Table 1", "Table 2", "Table 3", "Choice of mu", "Fig. 21", "RBG timing"):
+    for title in ("Table 1", "Table 2", "Table 3", "Choice of mu", "Fig. 21", "Construction comparison",
+                  "RBG timing"):
         assert title in md and title in html
     assert "wall time of the run: 12.5 s" in md
     # Self-contained: no external references besides inlined data URIs.
@@ -54,13 +56,14 @@ def test_empty_results():
 
 def test_all_failed():
     df, _ = load([d("all_failed")])
-    s = tables.summary(df).set_index("backend")
-    assert s.loc["float", "success"] == 0 and s.loc["float", "failure"] == 3
-    assert "timeout 1" in s.loc["float", "failure kinds"] and "oom 1" in s.loc["float", "failure kinds"]
+    s = tables.summary(df).set_index("variant")
+    assert list(s.index) == ["bg/exact", "bg/float"]  # v1 rows read as bg
+    assert s.loc["bg/float", "success"] == 0 and s.loc["bg/float", "failure"] == 3
+    assert "timeout 1" in s.loc["bg/float", "failure kinds"] and "oom 1" in s.loc["bg/float", "failure kinds"]
     t2, have = tables.failures_by_step(df, clipart_only=False)
     t2 = t2.set_index(("", ""))
-    assert t2.loc["Step (2) failure", ("exact", "ours")] == 1
-    assert t2.loc["Crash / timeout / OOM", ("float", "ours")] == 3
+    assert t2.loc["Step (2) failure", ("bg/exact", "ours")] == 1
+    assert t2.loc["Crash / timeout / OOM", ("bg/float", "ours")] == 3
     assert have  # over all datasets
     assert not tables.failures_by_step(df, clipart_only=True)[1]  # no clipart dataset
 
@@ -68,38 +71,38 @@ def test_all_failed():
 def test_mixed_table1_beside_paper():
     df, _ = load([d("mixed")])
     t1 = tables.table1(df)
-    t1.index = [f"{b}:{m}" for b, m in zip(t1[("backend", "")], t1[("", "")])]
-    assert t1.loc["float:Failure", ("D", "ours")] == 1
-    assert t1.loc["float:Failure", ("D", "paper")] == 13
-    assert t1.loc["float:Failure", ("B", "paper")] == 2
-    assert t1.loc["exact:Success", ("A", "ours")] == 6
-    assert t1.loc["exact:Certified", ("A", "ours")] == 6
-    assert t1.loc["float:Certified", ("A", "ours")] == 4  # i0 is not_certified at both mus
+    t1.index = [f"{b}:{m}" for b, m in zip(t1[("variant", "")], t1[("", "")])]
+    assert t1.loc["bg/float:Failure", ("D", "ours")] == 1
+    assert t1.loc["bg/float:Failure", ("D", "paper")] == 13
+    assert t1.loc["bg/float:Failure", ("B", "paper")] == 2
+    assert t1.loc["bg/exact:Success", ("A", "ours")] == 6
+    assert t1.loc["bg/exact:Certified", ("A", "ours")] == 6
+    assert t1.loc["bg/float:Certified", ("A", "ours")] == 4  # i0 is not_certified at both mus
 
 
 def test_mixed_table3_buckets_and_means():
     df, _ = load([d("mixed")])
     t3 = tables.table3(df)
     # C (100 curves) and D (98) fall in the ~100 bucket, A/B (50) in none.
-    assert t3.loc["(runs)", ("exact", "~100", "ours")] == 12
-    assert t3.loc["Step (1)", ("exact", "~100", "ours")] == pytest.approx(11.0)
-    assert t3.loc["Total", ("exact", "~100", "paper")] == 888.8
-    assert t3.loc["(runs)", ("float", "~10", "ours")] == 0
+    assert t3.loc["(runs)", ("bg/exact", "~100", "ours")] == 12
+    assert t3.loc["Step (1)", ("bg/exact", "~100", "ours")] == pytest.approx(11.0)
+    assert t3.loc["Total", ("bg/exact", "~100", "paper")] == 888.8
+    assert t3.loc["(runs)", ("bg/float", "~10", "ours")] == 0
 
 
 def test_mixed_mu_table():
     df, _ = load([d("mixed")])
     mt = tables.mu_table(df)
-    row = mt[(mt.backend == "float") & (mt[""] == "degenerate in double")].iloc[0]
+    row = mt[(mt.variant == "bg/float") & (mt[""] == "degenerate in double")].iloc[0]
     assert row["1e-1"] == f"{100 * 12 / (12 * 101):.2f}%"  # one degenerate element per float run at mu 1e-1
     assert row["1e-2"] == "0.00%"
-    tot = mt[(mt.backend == "exact") & (mt[""] == "total elements")].iloc[0]
+    tot = mt[(mt.variant == "bg/exact") & (mt[""] == "total elements")].iloc[0]
     assert tot["1e-2"] == 12 * 101
 
 
 def test_histogram_aggregates():
     df, _ = load([d("mixed")])
-    edges, counts, nonpos, below = tables.log_hist(df[df.outcome == "success"], "exact")
+    edges, counts, nonpos, below = tables.log_hist(df[df.outcome == "success"], "bg/exact")
     # The frozen histograms hold elements - 4 values each; 3 instances x 4 datasets x 2 mus.
     assert counts.sum() == sum(100 + i - 4 for i in range(3)) * 8
     assert edges[0] == -16 and nonpos == 0
@@ -112,7 +115,7 @@ def test_compare_flags_regressions_and_outcome_changes(tmp_path):
     flagged = metrics[metrics.flag == "REGRESSION"]
     assert set(zip(flagged.dataset, flagged.metric)) >= {("A", "total steps ms (mean, paired)"), ("C", "success")}
     assert "B" not in set(flagged.dataset)  # unchanged data: no false alarm
-    assert set(changes.key) == {"C/i1|exact|1e-2", "D/i2|float|1e-2"}
+    assert set(changes.key) == {"C/i1|bg/exact|1e-2", "D/i2|bg/float|1e-2"}  # v1 keys read as bg
     assert n >= 2
     assert bguard_report.main(["--compare", d("mixed"), d("mixed_new"), "--out", str(tmp_path)]) == 0
     assert bguard_report.main(["--compare", d("mixed"), d("mixed_new"), "--out", str(tmp_path),
@@ -131,3 +134,90 @@ def test_time_rule():
 def test_usage_errors(tmp_path):
     assert bguard_report.main(["--out", str(tmp_path)]) == 2
     assert bguard_report.main([str(tmp_path / "missing"), "--out", str(tmp_path)]) == 2
+
+
+def test_constructions_rows_and_v1_upgrade():
+    df, _ = load([d("constructions")])
+    assert len(df) == 10
+    v1 = df[df.key == "A/i0|bg/exact|1e-2"].iloc[0]  # the v1 row "A/i0|exact|1e-2"
+    assert (v1.variant, v1.construction, v1.construction_used, v1.o_point) == ("bg/exact", "bg", "bg", "midpoint")
+    auto = df[df.key == "rbg-fig7/fig7|auto/exact|1e-2"].iloc[0]
+    assert (auto.construction, auto.construction_used) == ("auto", "rbg")
+    assert tables.split_variant("rbg/float+o=p0") == ("rbg", "float", "p0")
+    assert tables.split_variant("exact") == ("auto", "exact", "midpoint")
+    assert list(tables.summary(df).variant) == ["auto/exact", "bg/exact", "rbg/exact", "rbg/exact+o=p0", "rbg/float",
+                                                "rbg-conepair/exact", "rbg-visibility/exact"]
+    # The BG paper's numbers stand beside bg variants only (auto resolved to rbg here).
+    assert tables.bg_backend(df, "bg/exact") == "exact"
+    assert tables.bg_backend(df, "auto/exact") is None
+    assert tables.bg_backend(df, "rbg/exact") is None
+
+
+def test_construction_comparison_table():
+    df, _ = load([d("constructions")])
+    cc = tables.construction_comparison(df)
+    assert list(zip(cc.dataset, cc.construction, cc.backend, cc["o-point"])) == [
+        ("A", "bg", "exact", "midpoint"), ("A", "rbg", "exact", "midpoint"), ("A", "rbg", "float", "midpoint"),
+        ("A", "rbg-conepair", "exact", "midpoint"), ("A", "rbg-visibility", "exact", "midpoint"),
+        ("rbg-fig7", "auto", "exact", "midpoint"), ("rbg-fig7", "rbg", "exact", "p0")]
+    r = cc.set_index(["dataset", "construction", "backend", "o-point"])
+    rbg = r.loc[("A", "rbg", "exact", "midpoint")]
+    assert (rbg.runs, rbg["success %"], rbg["certified %"]) == (2, 100.0, 100.0)
+    assert (rbg.elements, rbg["bisections (1)"], rbg["bisections (2)"]) == (150.0, 15.0, 5.0)
+    assert rbg["h/w max"] == 1.0
+    assert rbg["h/w mean"] == pytest.approx((0.4 * 50 + 0.5 * 150) / 200)  # weighted by curved elements
+    assert rbg["min scaled Jacobian"] == 0.05
+    assert rbg["MIPS mean"] == pytest.approx((3.0 * 100 + 4.0 * 200) / 300)  # weighted by elements
+    assert [rbg[f"ms step{k}"] for k in range(1, 6)] == [1500.0, 300.0, 45.0, 30.0, 15.0]
+    cp = r.loc[("A", "rbg-conepair", "exact", "midpoint")]
+    assert (cp.elements, cp["h/w max"]) == (115.0, 0.6)
+    assert cp["h/w mean"] == pytest.approx((0.25 * 40 + 0.3 * 120) / 160)
+    vis = r.loc[("A", "rbg-visibility", "exact", "midpoint")]
+    assert (vis.runs, vis["success %"], vis["certified %"], vis.elements) == (2, 50.0, 50.0, 70.0)
+    assert r.loc[("A", "rbg", "float", "midpoint")]["certified %"] == 100.0  # certified_rounded counts
+    assert r.loc[("rbg-fig7", "auto", "exact", "midpoint")].used == "rbg"
+    assert r.loc[("rbg-fig7", "rbg", "exact", "p0")]["h/w mean"] == 1.5
+    assert tables.construction_comparison(load([d("empty")])[0]).empty
+
+
+def test_construction_claim_is_computed_from_the_data():
+    df, _ = load([d("constructions")])
+    assert tables.construction_claim(df) == [
+        "Claim of RBG App. A (less tall elements and fewer bisections than rbg): supported by the data for "
+        "rbg-conepair, rbg-visibility.",
+        "rbg-conepair vs rbg over 2 runs successful under both: element height/width mean 0.287 vs 0.475 "
+        "(less tall), bisections of steps 1+2 22 vs 40 (fewer).",
+        "rbg-visibility vs rbg over 1 run successful under both: element height/width mean 0.2 vs 0.4 "
+        "(less tall), bisections of steps 1+2 5 vs 16 (fewer)."]
+    taller = df.copy()
+    taller.loc[taller.key == "A/i0|rbg-visibility/exact|1e-2", "hw_mean"] = 0.9
+    lines = tables.construction_claim(taller)
+    assert lines[0] == ("Claim of RBG App. A (less tall elements and fewer bisections than rbg): supported by the "
+                        "data for rbg-conepair; not supported for rbg-visibility.")
+    assert "0.9 vs 0.4 (taller)" in lines[2]
+    assert tables.construction_claim(df[df.variant != "rbg/exact"])[0].endswith(
+        "not testable on these results (no instance meshed successfully by both rbg and an App. A construction).")
+    assert "not testable" in tables.construction_claim(load([d("mixed")])[0])[0]
+
+
+def test_rbg_timing_beside_the_paper():
+    df, _ = load([d("constructions")])
+    t = tables.rbg_timing(df).set_index(["", "source"])
+    assert t.loc[("Steps 1+2", "ours, rbg/exact"), "A"] == pytest.approx(1.8)  # (1200 + 2400) / 2 ms
+    assert t.loc[("Steps 3+4", "ours, rbg/exact"), "A"] == pytest.approx(0.09)  # steps 3, 4, 5
+    assert t.loc[("Steps 1+2", "paper (rational ABCD, laptop)"), "A"] == 3.2
+    assert t.loc[("Steps 3+4", "paper (rational ABCD, laptop)"), "D"] == 0.03
+    assert t.loc[("Steps 1+2", "speed-up paper / ours, rbg/exact"), "A"] == pytest.approx(3.2 / 1.8)
+    assert t.loc[("Steps 3+4", "speed-up paper / ours, rbg/exact"), "A"] == pytest.approx(0.3 / 0.09)
+    assert t.loc[("Steps 1+2", "ours, rbg-visibility/exact"), "A"] == pytest.approx(0.7)  # successful run only
+    assert t.loc[("Steps 1+2", "ours, rbg/exact"), "B"] != t.loc[("Steps 1+2", "ours, rbg/exact"), "B"]  # no B: NaN
+    assert not any("rbg/exact+o=p0" in s for s in t.index.get_level_values("source"))  # fig7 is not ABCD
+    empty = tables.rbg_timing(load([d("empty")])[0])
+    assert list(empty.source) == ["paper (rational ABCD, laptop)"] * 2
+
+
+def test_report_has_the_construction_comparison(tmp_path):
+    assert bguard_report.main([d("constructions"), "--out", str(tmp_path)]) == 0
+    md = (tmp_path / "report.md").read_text()
+    assert "Claim of RBG App. A (less tall elements and fewer bisections than rbg): supported by the data" in md
+    assert "rbg-visibility/exact" in md and "speed-up paper / ours" in md
