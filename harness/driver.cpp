@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "core/errors.hpp"
 #include "harness/instances.hpp"
@@ -225,8 +226,12 @@ int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) 
   const auto existing = read_rows(runs_path, &torn);
   const auto done_keys = row_keys(existing);
   std::size_t failures = 0, already = 0;
+  // Failures so far: of this invocation's runs only (a results directory can
+  // hold rows of other datasets or variants, run by other invocations).
+  std::set<std::string> mine_keys;
+  for (const auto& t : mine) mine_keys.insert(t.key());
   for (const auto& r : existing)
-    if (r.value("outcome", "") != "success") ++failures;
+    if (mine_keys.count(r["key"].get<std::string>()) && r.value("outcome", "") != "success") ++failures;
   std::vector<Task> pending;
   for (auto& t : mine)
     if (done_keys.count(t.key())) ++already;

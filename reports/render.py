@@ -133,7 +133,9 @@ def _fmt(v):
     if isinstance(v, float):
         if v != v:
             return "–"
-        if v == int(v) and abs(v) < 1e15:
+        if abs(v) >= 1e6:
+            return f"{v:.3g}"
+        if v == int(v):
             return f"{int(v)}"
         if abs(v) >= 100:
             return f"{v:.0f}"
