@@ -1,11 +1,12 @@
-// Step (1) of BG Sec. 3.4: while a curve is not guardable (Def. 3.1), replace
-// it by its two halves. Terminates for regular curves (Prop. 3.2).
+// Step (1) of BG Sec. 3.4 / RBG Sec. 4: while a curve is not guardable (BG
+// Def. 3.1, RBG Def. 5: the construction decides), replace it by its two
+// halves. Terminates for regular curves (BG Prop. 3.2, RBG Lemmas 2-3).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "backends/piece.hpp"
+#include "backends/construction.hpp"
 #include "backends/pipeline_types.hpp"
 
 namespace bguard {
@@ -13,14 +14,14 @@ namespace bguard {
 /// Splits `root` into guardable pieces, appended to `out` in curve order.
 /// Returns an empty string on success, else the reason (budget exceeded, or
 /// a numerically irregular sub-curve in the float backend).
-template <Backend B>
-std::string bisect_until_guardable(const Piece<B>& root, const PipelineOptions& opt, std::vector<Piece<B>>& out,
-                                   std::size_t& bisections) {
+template <Backend B, class C>
+std::string bisect_until_guardable(const Piece<B>& root, const ConstructionContext<B>& ctx, const PipelineOptions& opt,
+                                   std::vector<Piece<B>>& out, std::size_t& bisections) {
   std::vector<Piece<B>> stack{root};  // depth-first, right child pushed first: curve order
   while (!stack.empty()) {
     Piece<B> p = std::move(stack.back());
     stack.pop_back();
-    if (curve_axis<B>(p.c)) {
+    if (C::guardable(p, ctx)) {
       out.push_back(std::move(p));
       continue;
     }

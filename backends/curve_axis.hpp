@@ -52,17 +52,15 @@ std::optional<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> vector_cone
   return std::make_pair(a, b);
 }
 
-/// The curve axis of a control polygon (size n+1 >= 2), or nullopt if the
-/// curve is not guardable.
+/// The axis and normal for a cone of vectors with extreme vectors s^- (cw-most)
+/// and s^+ (ccw-most): d.s > 0 for every vector s of the cone and n (the ccw
+/// perpendicular of d, unit in B's norm) with n.s^+ > 0 > n.s^-.
 template <Backend B>
-std::optional<CurveAxis<B>> curve_axis(const Poly<typename B::FT>& c) {
-  const Poly<typename B::FT> s = control_vectors(c);
-  const auto cone = vector_cone<B>(s.begin(), s.end());
-  if (!cone) return std::nullopt;
+CurveAxis<B> axis_from_cone(const Vec2<typename B::FT>& s_minus, const Vec2<typename B::FT>& s_plus) {
   using FT = typename B::FT;
   CurveAxis<B> ax;
-  ax.s_minus = cone->first;
-  ax.s_plus = cone->second;
+  ax.s_minus = s_minus;
+  ax.s_plus = s_plus;
   // The normal n must lie (i) inside the cone V spanned by s^+ and -s^-
   // (Sec. 3.3.1: "Note that V_i contains n"), and (ii) have n.s^+ > 0 and
   // n.s^- < 0, so that the guard x + delta n lies above the whole control
@@ -86,6 +84,16 @@ std::optional<CurveAxis<B>> curve_axis(const Poly<typename B::FT>& c) {
     ax.d = Vec2<FT>(ax.n.y, FT(-ax.n.x));
   }
   return ax;
+}
+
+/// The curve axis of a control polygon (size n+1 >= 2), or nullopt if the
+/// curve is not guardable.
+template <Backend B>
+std::optional<CurveAxis<B>> curve_axis(const Poly<typename B::FT>& c) {
+  const Poly<typename B::FT> s = control_vectors(c);
+  const auto cone = vector_cone<B>(s.begin(), s.end());
+  if (!cone) return std::nullopt;
+  return axis_from_cone<B>(cone->first, cone->second);
 }
 
 }  // namespace bguard

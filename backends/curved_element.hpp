@@ -23,6 +23,51 @@
 
 namespace bguard {
 
+/// Completes a curved element's net from its first row (the curve c), its
+/// tip o and its second row q_0 .. q_{n-1} on a line parallel to d, with
+/// q_0 on p_0 o and q_{n-1} on p_n o, ordered along d: the rows i >= 1 are
+/// parallel to d and the columns parallel to p_0 o (BG Sec. 3.3.1 Fig. 8;
+/// RBG Theorem 1 conditions 4 and 5 are the same rule). K_j runs through q_j
+/// parallel to p_0 o, h_j = K_j cap p_n o, row m through h_m parallel to d.
+/// Shared with the RBG constructions (backends/construction_rbg.hpp).
+template <Backend B>
+bool complete_curved_net(const Poly<typename B::FT>& c, const Vec2<typename B::FT>& o, const Vec2<typename B::FT>& d,
+                         const std::vector<Vec2<typename B::FT>>& q, Vec2<typename B::FT>* net) {
+  using V = Vec2<typename B::FT>;
+  const int n = int(c.size()) - 1;
+  const V& p0 = c.front();
+  const V& pn = c.back();
+  auto put = [&](int i, int j, const V& v) { net[bernstein_index(n, n - i - j, i)] = v; };
+  for (int i = 0; i <= n; ++i) put(i, 0, c[i]);
+  if (n == 1) {
+    put(0, 1, o);
+    return true;
+  }
+  const V e_po = o - p0, e_pn = o - pn;
+  std::vector<V> h(n);
+  h[0] = o;
+  h[n - 1] = q[n - 1];
+  for (int i = 1; i <= n - 2; ++i) {
+    auto x = intersect_lines<B>(q[i], e_po, pn, e_pn);
+    if (!x) return false;
+    h[i] = *x;
+  }
+  // x_{i,m} for 0 <= i <= m <= n-1, stored as p_{i, n-m}.
+  for (int m = 0; m <= n - 1; ++m)
+    for (int i = 0; i <= m; ++i) {
+      V x;
+      if (i == m) x = h[m];
+      else if (m == n - 1) x = q[i];
+      else {
+        auto y = intersect_lines<B>(q[i], e_po, h[m], d);
+        if (!y) return false;
+        x = *y;
+      }
+      put(i, n - m, x);
+    }
+  return true;
+}
+
 /// Writes the (n+1)(n+2)/2 control points of the guarding triangle with
 /// corners a = p_0, b = p_n, c = o (counter-clockwise) into `net`, in the
 /// bguard-mesh layout. Returns false if a needed intersection degenerates
@@ -59,7 +104,7 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
   const FT level = B::between(low, high);
   const FT den0 = dot(nn, e_po), den1 = dot(nn, e_pn);
   if (B::compare(den0, FT(0)) == 0 || B::compare(den1, FT(0)) == 0) return false;
-  std::vector<V> q(n), h(n);
+  std::vector<V> q(n);
   q[0] = p0 + ((level - dot(nn, p0)) / den0) * e_po;
   q[n - 1] = pn + ((level - dot(nn, pn)) / den1) * e_pn;
   const V span = q[n - 1] - q[0];
@@ -81,27 +126,7 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
     q[i] = q[0] + t * span;
     t_prev = t;
   }
-  h[0] = o;
-  h[n - 1] = q[n - 1];
-  for (int i = 1; i <= n - 2; ++i) {
-    auto x = intersect_lines<B>(q[i], e_po, pn, e_pn);
-    if (!x) return false;
-    h[i] = *x;
-  }
-  // x_{i,m} for 0 <= i <= m <= n-1, stored as p_{i, n-m}.
-  for (int m = 0; m <= n - 1; ++m)
-    for (int i = 0; i <= m; ++i) {
-      V x;
-      if (i == m) x = h[m];
-      else if (m == n - 1) x = q[i];
-      else {
-        auto y = intersect_lines<B>(q[i], e_po, h[m], d);
-        if (!y) return false;
-        x = *y;
-      }
-      put(i, n - m, x);
-    }
-  return true;
+  return complete_curved_net<B>(c, o, d, q, net);
 }
 
 }  // namespace bguard

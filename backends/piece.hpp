@@ -2,11 +2,14 @@
 // (the unit the steps (1)-(4) of BG Sec. 3.4 work on).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "backends/envelope_intersection.hpp"
 #include "backends/guard.hpp"
+#include "core/rational_bezier.hpp"
 
 namespace bguard {
 
@@ -22,12 +25,19 @@ struct Piece {
   std::size_t curve = 0;     ///< position of the input curve in the file
   int depth = 0;             ///< number of bisections from the input curve
   Rational s0 = 0, s1 = 1;   ///< parameter interval in the input curve's own parameter
-  Poly<FT> c;                ///< control points, degree n
+  Poly<FT> c;                ///< control points, degree n (the mesh degree)
+  std::vector<FT> w;         ///< weights of c, empty for a polynomial piece (RBG Def. 2)
   typename B::CurveCompanion companion{};  ///< what B keeps to construct the halves (backend_concept.hpp)
+  /// Rational pieces: the exact homogeneous restriction of the input curve
+  /// (degree n - 1); c and w are its unit-end-weight form (core/rational_bezier.hpp),
+  /// in B's numbers. Bisection works on this exact form (RBG eqs. 2-3).
+  std::optional<HomogeneousCurve> hom;
   bool guard_left = true, guard_right = true;  ///< sides that get a guarding triangle
   FT w_hat{};                ///< the curve's initial width (Sec. 3.2), fixed during step (2)
-  // Filled by make_guarded():
-  SideGuard<B> left, right;  ///< left guard o_l; right guard o_r = construction on the reversed curve
+  // Filled by the construction's make_guarded():
+  std::array<Vec2<FT>, 2> tip{};  ///< the element tips (BG guards o_l, o_r), left and right
+  Vec2<FT> normal{};         ///< the left side's normal n (resolution test of step 2)
+  SideGuard<B> left, right;  ///< bg only: left guard o_l; right guard o_r = construction on the reversed curve
   FT height{};               ///< envelope height |n.(o_l - o_r)|
   Envelope<FT> envelope{};   ///< [p_0, o_r, p_n, o_l], one-sided: the unguarded corner is x of that side
   EnvelopeIntervals envelope_iv{};  ///< the envelope in enclosing double intervals (filter)
@@ -41,6 +51,37 @@ struct Piece {
   Piece& operator=(const Piece&) = default;
   Piece& operator=(Piece&&) noexcept = default;
 };
+
+/// Fills the envelope's interval copy and the box from p.envelope; false if
+/// a vertex is not finite (float rounding).
+template <Backend B>
+bool finish_envelope(Piece<B>& p) {
+  double b[4] = {1e308, 1e308, -1e308, -1e308};
+  p.envelope_iv.v.resize(p.envelope.size());
+  for (std::size_t k = 0; k < p.envelope.size(); ++k) {
+    const auto& v = p.envelope[k];
+    if (!B::is_finite(v.x) || !B::is_finite(v.y)) return false;
+    const auto ix = B::to_interval(v.x), iy = B::to_interval(v.y);
+    p.envelope_iv.v[k] = {ix.first, ix.second, iy.first, iy.second};
+    b[0] = std::min(b[0], ix.first);
+    b[1] = std::min(b[1], iy.first);
+    b[2] = std::max(b[2], ix.second);
+    b[3] = std::max(b[3], iy.second);
+  }
+  p.box = {b[0], b[1], b[2], b[3]};
+  return true;
+}
+
+/// The element representation of a rational piece from its exact
+/// homogeneous form: the unit-end-weight form in B's numbers.
+template <Backend B>
+void set_rational_form(Piece<B>& p) {
+  const RationalPoly<Rational> f = unit_end_weight_form(*p.hom);
+  p.c.clear();
+  p.w.clear();
+  for (const auto& v : f.p) p.c.push_back({B::from_rational(v.x), B::from_rational(v.y)});
+  for (const auto& x : f.w) p.w.push_back(B::from_rational(x));
+}
 
 /// Computes guards, envelope and box of a guardable piece. Precondition:
 /// curve_axis(p.c) exists and p.w_hat > 0. Returns false if the float
@@ -69,35 +110,36 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
   const Vec2<FT>& ol = p.guard_left ? p.left.o : p.left.x;
   const Vec2<FT>& orr = p.guard_right ? p.right.o : p.right.x;
   p.envelope = {p.c.front(), orr, p.c.back(), ol};
-  double b[4] = {1e308, 1e308, -1e308, -1e308};
-  for (std::size_t k = 0; k < 4; ++k) {
-    const auto& v = p.envelope[k];
-    if (!B::is_finite(v.x) || !B::is_finite(v.y)) return false;
-    const auto ix = B::to_interval(v.x), iy = B::to_interval(v.y);
-    p.envelope_iv.v[k] = {ix.first, ix.second, iy.first, iy.second};
-    b[0] = std::min(b[0], ix.first);
-    b[1] = std::min(b[1], iy.first);
-    b[2] = std::max(b[2], ix.second);
-    b[3] = std::max(b[3], iy.second);
-  }
-  p.box = {b[0], b[1], b[2], b[3]};
+  p.tip = {p.left.o, p.right.o};
+  p.normal = p.left.axis.n;
+  if (!finish_envelope(p)) return false;
   return B::is_finite(p.height);
 }
 
 /// Bisects a piece at t = 1/2 (Sec. 3.2): two children with the parent's
 /// sides and w_hat, parameter intervals halved exactly, control points by the
-/// backend's sub-curve construction (exact, or the nearest doubles).
+/// backend's sub-curve construction (exact, or the nearest doubles); rational
+/// pieces by exact rational de Casteljau (RBG eqs. 2-3) on the homogeneous
+/// form, then its unit-end-weight form.
 template <Backend B>
 std::pair<Piece<B>, Piece<B>> bisect_piece(const Piece<B>& p) {
   Piece<B> a, b;
-  auto [l, r] = B::bisect_curve(p.c, p.companion, a.companion, b.companion);
+  if (p.hom) {
+    auto [hl, hr] = bisect(*p.hom);
+    a.hom = std::move(hl);
+    b.hom = std::move(hr);
+    set_rational_form(a);
+    set_rational_form(b);
+  } else {
+    auto [l, r] = B::bisect_curve(p.c, p.companion, a.companion, b.companion);
+    a.c = std::move(l);
+    b.c = std::move(r);
+  }
   a.curve = b.curve = p.curve;
   a.depth = b.depth = p.depth + 1;
   const Rational mid = (p.s0 + p.s1) / 2;
   a.s0 = p.s0; a.s1 = mid;
   b.s0 = mid;  b.s1 = p.s1;
-  a.c = std::move(l);
-  b.c = std::move(r);
   a.guard_left = b.guard_left = p.guard_left;
   a.guard_right = b.guard_right = p.guard_right;
   a.w_hat = b.w_hat = p.w_hat;

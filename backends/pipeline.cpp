@@ -5,7 +5,8 @@
 #include <set>
 
 #include "backends/bisect_until_guardable.hpp"
-#include "backends/curved_element.hpp"
+#include "backends/construction_bg.hpp"
+#include "backends/construction_rbg.hpp"
 #include "backends/domain_sides.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/resolve_envelope_conflicts.hpp"
@@ -41,7 +42,7 @@ std::string curve_label(const CurveSet& set, std::size_t k) {
   return s;
 }
 
-template <Backend B>
+template <Backend B, class C>
 class Mesher {
  public:
   using FT = typename B::FT;
@@ -49,12 +50,40 @@ class Mesher {
 
   Mesher(const CurveSet& set, const PipelineOptions& opt) : set_(set), opt_(opt) {}
 
+  /// The pipeline as a list of named stages (BG Sec. 3.4 steps 1-5), each
+  /// timed and counted as its own StageStats; a later stage (optimisation)
+  /// appends itself here.
   PipelineResult<FT> run() {
     const auto t_all = Clock::now();
     predicate_stats() = {};
     res_.stats.input_curves = set_.curves.size();
+    res_.construction = C::id;
+    struct StageFn {
+      const char* key;
+      Step step;
+      bool (Mesher::*fn)();
+    };
+    static constexpr StageFn kStages[] = {{"input_checks", Step::input, &Mesher::prepare},
+                                          {"step1", Step::bisect_until_guardable, &Mesher::step1},
+                                          {"step2", Step::resolve_envelope_conflicts, &Mesher::step2},
+                                          {"step3", Step::triangulate, &Mesher::step3},
+                                          {"step4", Step::curved_elements, &Mesher::step4},
+                                          {"step5", Step::straight_elements, &Mesher::step5}};
     try {
-      if (prepare() && step1() && step2() && step3() && step4() && step5()) {
+      bool ok = true;
+      for (const StageFn& st : kStages) {
+        current_ = st.step;
+        stage_ = &res_.stats.stage(st.key);
+        const PredicateStats before = predicate_stats();
+        const auto t0 = Clock::now();
+        ok = (this->*st.fn)();
+        stage_ = &res_.stats.stage(st.key);
+        stage_->ms = ms_since(t0);
+        stage_->predicates.invocations = predicate_stats().invocations - before.invocations;
+        stage_->predicates.exact_fallbacks = predicate_stats().exact_fallbacks - before.exact_fallbacks;
+        if (!ok) break;
+      }
+      if (ok) {
         res_.ok = true;
         assemble();
       }
@@ -65,6 +94,7 @@ class Mesher {
     }
     res_.stats.predicates = predicate_stats();
     res_.stats.ms_total = ms_since(t_all);
+    res_.stats.degree = degree_;
     return std::move(res_);
   }
 
@@ -78,12 +108,14 @@ class Mesher {
 
   // --- input: format constraints of the polynomial pipeline, Sec. 3.1 checks, domain sides
   bool prepare() {
-    const auto t0 = Clock::now();
     for (std::size_t k = 0; k < set_.curves.size(); ++k)
-      if (!set_.curves[k].is_polynomial())
-        return fail(Step::input, curve_label(set_, k) +
-                                     ": has non-unit weights (a rational curve); the polynomial Bézier Guarding "
-                                     "backends refuse it until the rational backends (RBG 2022) exist");
+      if (!set_.curves[k].is_polynomial()) {
+        if (!is_rational_construction(C::id))
+          return fail(Step::input, curve_label(set_, k) + ": is a rational curve (non-constant weights); construction " +
+                                       to_string(C::id) + " (BG 2020) meshes polynomial curves only: use " +
+                                       "--construction rbg, rbg-conepair, rbg-visibility or auto");
+        rational_ = true;
+      }
     if (opt_.check_input) {
       const InputCheckResult chk = check_input_assumptions(set_);
       if (!chk.ok()) {
@@ -92,36 +124,55 @@ class Mesher {
         return fail(Step::input, why);
       }
     }
-    degree_ = int(set_.max_degree());
+    // Rational meshes are one order higher: every rational piece is written
+    // in its unit-end-weight form (core/rational_bezier.hpp, the exact
+    // replacement of RBG Lemma 1), polynomial curves are elevated to match.
+    degree_ = int(set_.max_degree()) + (rational_ ? 1 : 0);
     exact_curves_.reserve(set_.curves.size());
-    for (const auto& c : set_.curves)
-      exact_curves_.push_back(elevate_to(restrict_to(c.poles, c.t_start, c.t_end), std::size_t(degree_)));
+    hom_curves_.resize(set_.curves.size());
+    for (std::size_t k = 0; k < set_.curves.size(); ++k) {
+      const InputCurve& c = set_.curves[k];
+      if (c.is_polynomial()) {
+        exact_curves_.push_back(elevate_to(restrict_to(c.poles, c.t_start, c.t_end), std::size_t(degree_)));
+      } else {
+        hom_curves_[k] = restrict_to(elevate_to(homogeneous(c), set_.max_degree()), c.t_start, c.t_end);
+        exact_curves_.push_back(unit_end_weight_form(*hom_curves_[k]).p);
+      }
+    }
     const DomainMode requested = opt_.domain != DomainMode::auto_detect ? opt_.domain : set_.domain;
     sides_ = decide_domain_sides(set_, exact_curves_, requested);
     if (!sides_.error.empty())
       return fail(Step::input, (sides_.error_curve >= 0 ? curve_label(set_, std::size_t(sides_.error_curve)) + ": " : "") +
                                    sides_.error);
     res_.domain = sides_.mode;
-    mu_ = B::from_rational(opt_.mu);
+    ctx_.mu = B::from_rational(opt_.mu);
+    ctx_.o_point = opt_.o_point;
     self_check_ = opt_.self_check == SelfCheck::always ||
                   (opt_.self_check == SelfCheck::automatic && !std::is_same_v<FT, Rational>);
-    res_.stats.ms_input_checks = ms_since(t0);
     return true;
   }
 
   // --- step (1)
   bool step1() {
-    current_ = Step::bisect_until_guardable;
-    const auto t0 = Clock::now();
     std::vector<Piece<B>> roots(exact_curves_.size());
     CurveSet as_rounded = set_;  // the input as the backend's numbers hold it
     bool rounded = false;
     for (std::size_t k = 0; k < exact_curves_.size(); ++k) {
-      roots[k].c = B::curve_points(exact_curves_[k], roots[k].companion);
       InputCurve& r = as_rounded.curves[k];
+      r.weights.clear();
+      if (hom_curves_[k]) {
+        roots[k].hom = *hom_curves_[k];
+        set_rational_form(roots[k]);
+        const RationalPoly<Rational> f = unit_end_weight_form(*hom_curves_[k]);
+        for (std::size_t i = 0; i < roots[k].w.size(); ++i) {
+          r.weights.push_back(B::to_rational(roots[k].w[i]));
+          rounded = rounded || r.weights.back() != f.w[i];
+        }
+      } else {
+        roots[k].c = B::curve_points(exact_curves_[k], roots[k].companion);
+      }
       r.poles.clear();
       for (const auto& p : roots[k].c) r.poles.push_back({B::to_rational(p.x), B::to_rational(p.y)});
-      r.weights.clear();
       r.t_start = 0;
       r.t_end = 1;
       rounded = rounded || r.poles != exact_curves_[k];
@@ -146,7 +197,8 @@ class Mesher {
       root.guard_left = sides_.sides[k].left;
       root.guard_right = sides_.sides[k].right;
       const std::size_t first = pieces_.size();
-      if (std::string err = bisect_until_guardable(root, opt_, pieces_, res_.stats.bisections_step1); !err.empty())
+      if (std::string err = bisect_until_guardable<B, C>(root, ctx_, opt_, pieces_, stage_->count("bisections"));
+          !err.empty())
         return fail(Step::bisect_until_guardable, curve_label(set_, k) + ": " + err);
       // The initial width w_hat (Sec. 3.2) is each guardable curve's width as
       // step (2) starts; it stays fixed under the bisections of step (2).
@@ -154,24 +206,22 @@ class Mesher {
         Piece<B>& p = pieces_[i];
         p.w_hat = B::norm(p.c.front() - p.c.back());
         res_.stats.max_depth = std::max(res_.stats.max_depth, p.depth);
-        if (!make_guarded(p, mu_))
+        if (!C::make_guarded(p, ctx_))
           return fail(Step::bisect_until_guardable, curve_label(set_, k) + ": degenerate guard construction on [" +
                                                         rational_to_string(p.s0) + ", " + rational_to_string(p.s1) + "]");
       }
     }
-    res_.stats.pieces_after_step1 = pieces_.size();
-    res_.stats.ms_step1 = ms_since(t0);
+    stage_->count("pieces") = pieces_.size();
     return true;
   }
 
   // --- step (2)
   bool step2() {
-    current_ = Step::resolve_envelope_conflicts;
-    const auto t0 = Clock::now();
-    if (std::string err = resolve_envelope_conflicts(pieces_, mu_, opt_, res_.stats); !err.empty())
+    if (std::string err = resolve_envelope_conflicts<B, C>(pieces_, ctx_, opt_, *stage_, res_.stats.max_depth);
+        !err.empty())
       return fail(Step::resolve_envelope_conflicts, err);
     res_.stats.pieces = pieces_.size();
-    res_.stats.ms_step2 = ms_since(t0);
+    stage_->count("pieces") = pieces_.size();
     return true;
   }
 
@@ -185,15 +235,13 @@ class Mesher {
 
   // --- step (3)
   bool step3() {
-    current_ = Step::triangulate;
-    const auto t0 = Clock::now();
     std::vector<std::pair<std::size_t, std::size_t>> constraints;
     for (std::size_t i = 0; i < pieces_.size(); ++i) {
       const Piece<B>& p = pieces_[i];
       const std::size_t a = vertex_id(p.c.front()), b = vertex_id(p.c.back());
       for (int side = 0; side < 2; ++side) {
         if (!(side == 0 ? p.guard_left : p.guard_right)) continue;
-        const std::size_t o = vertex_id(side == 0 ? p.left.o : p.right.o);
+        const std::size_t o = vertex_id(p.tip[std::size_t(side)]);
         // Guarding triangle, counter-clockwise: left (p_0, p_n, o_l), right (p_n, p_0, o_r).
         guards_.push_back(GuardTri{i, side, side == 0 ? a : b, side == 0 ? b : a, o});
         constraints.push_back({a, o});
@@ -241,9 +289,10 @@ class Mesher {
       straight_.push_back({f[0], f[1], mi});
       straight_.push_back({f[1], f[2], mi});
       straight_.push_back({f[2], f[0], mi});
-      ++res_.stats.split_triangles;
+      ++stage_->count("split_triangles");
     }
-    res_.stats.ms_step3 = ms_since(t0);
+    stage_->count("split_triangles");
+    stage_->count("triangles") = tri.faces.size();
     return true;
   }
 
@@ -268,24 +317,18 @@ class Mesher {
 
   // --- step (4)
   bool step4() {
-    current_ = Step::curved_elements;
-    const auto t0 = Clock::now();
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
     curved_nets_.resize(guards_.size() * m);
+    if (rational_) curved_weights_.resize(guards_.size() * m);
     for (std::size_t g = 0; g < guards_.size(); ++g) {
       if (memory_.exceeded()) return fail(Step::curved_elements, memory_.reason());
       const GuardTri& gt = guards_[g];
       const Piece<B>& p = pieces_[gt.piece];
       V* net = &curved_nets_[g * m];
-      const bool ok = gt.side == 0 ? curved_element_net<B>(p.c, p.left, net)
-                                   : curved_element_net<B>(reversed(p.c), p.right, net);
-      const char* why = !ok ? "has a degenerate construction (parallel lines, or the guard not above the control "
-                              "polygon: possible only through rounding)"
-                            : (self_check_ && !satisfies_prop39<B>(net, n))
-                                  ? "violates the Prop. 3.9 premise (numerical degeneracy)"
-                                  : nullptr;
-      if (why)
+      const std::string why =
+          C::element(p, gt.side, ctx_, net, rational_ ? &curved_weights_[g * m] : nullptr, self_check_);
+      if (!why.empty())
         return fail(Step::curved_elements, curve_label(set_, p.curve) + ": guarding triangle on [" +
                                                rational_to_string(p.s0) + ", " + rational_to_string(p.s1) + "] (" +
                                                (gt.side == 0 ? "left" : "right") + " side) " + why);
@@ -299,14 +342,12 @@ class Mesher {
       store_edge(gt.o, gt.a, std::move(ca));
     }
     res_.stats.curved_elements = guards_.size();
-    res_.stats.ms_step4 = ms_since(t0);
+    stage_->count("elements") = guards_.size();
     return true;
   }
 
   // --- step (5)
   bool step5() {
-    current_ = Step::straight_elements;
-    const auto t0 = Clock::now();
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
     straight_nets_.resize(straight_.size() * m);
@@ -336,7 +377,7 @@ class Mesher {
                                                  " violates the Prop. 3.9 premise (numerical degeneracy)");
     }
     res_.stats.straight_elements = straight_.size();
-    res_.stats.ms_step5 = ms_since(t0);
+    stage_->count("elements") = straight_.size();
     return true;
   }
 
@@ -357,6 +398,9 @@ class Mesher {
       mesh.control_points.insert(mesh.control_points.end(),
                                  std::make_move_iterator(curved_nets_.begin() + std::ptrdiff_t(g * m)),
                                  std::make_move_iterator(curved_nets_.begin() + std::ptrdiff_t((g + 1) * m)));
+      if (rational_)
+        mesh.weights.insert(mesh.weights.end(), curved_weights_.begin() + std::ptrdiff_t(g * m),
+                            curved_weights_.begin() + std::ptrdiff_t((g + 1) * m));
       CurveEdge ce;
       ce.triangle = std::int64_t(g);
       ce.edge = 0;
@@ -372,6 +416,7 @@ class Mesher {
       mesh.control_points.insert(mesh.control_points.end(),
                                  std::make_move_iterator(straight_nets_.begin() + std::ptrdiff_t(s * m)),
                                  std::make_move_iterator(straight_nets_.begin() + std::ptrdiff_t((s + 1) * m)));
+      if (rational_) mesh.weights.insert(mesh.weights.end(), m, FT(1));  // RBG Sec. 4: unit weights
     }
     res_.stats.vertices = mesh.vertices.size();
   }
@@ -388,9 +433,12 @@ class Mesher {
   Step current_ = Step::input;  ///< the step running, for failures raised as exceptions
   PipelineResult<FT> res_;
   int degree_ = 1;
-  FT mu_{};
+  bool rational_ = false;  ///< any rational input curve: a rational mesh of order n_max + 1
+  ConstructionContext<B> ctx_;
+  StageStats* stage_ = nullptr;  ///< the running stage's figures
   bool self_check_ = true;
-  std::vector<Poly<Rational>> exact_curves_;
+  std::vector<Poly<Rational>> exact_curves_;  ///< per curve: the exact (element-form) control points
+  std::vector<std::optional<HomogeneousCurve>> hom_curves_;  ///< rational curves: exact homogeneous restriction
   DomainSides sides_;
   std::vector<Piece<B>> pieces_;
   std::vector<V> vertices_;
@@ -401,14 +449,36 @@ class Mesher {
   std::vector<std::array<std::size_t, 3>> straight_;
   std::array<V, 2> rect_{};
   std::vector<V> curved_nets_, straight_nets_;
+  std::vector<FT> curved_weights_;
 };
 
 }  // namespace
 
+ConstructionId resolve_construction(ConstructionId requested, const CurveSet& input) {
+  if (requested != ConstructionId::automatic) return requested;
+  for (const auto& c : input.curves)
+    if (!c.is_polynomial()) return ConstructionId::rbg;
+  return ConstructionId::bg;
+}
+
 template <Backend B>
 PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const PipelineOptions& opt) {
   try {
-    return Mesher<B>(input, opt).run();
+    switch (resolve_construction(opt.construction, input)) {
+      case ConstructionId::rbg:
+        return Mesher<B, RbgConstruction<B, ConstructionId::rbg>>(input, opt).run();
+      case ConstructionId::rbg_conepair:
+      case ConstructionId::rbg_visibility: {
+        PipelineResult<typename B::FT> r;
+        r.construction = opt.construction;
+        r.failed_step = Step::input;
+        r.reason = std::string("construction ") + to_string(opt.construction) +
+                   " (RBG App. A) is not implemented in this version; rbg and bg are";
+        return r;
+      }
+      default:
+        return Mesher<B, BgConstruction<B>>(input, opt).run();
+    }
   } catch (const std::exception& e) {
     PipelineResult<typename B::FT> r;
     r.failed_step = Step::input;

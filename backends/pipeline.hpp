@@ -15,6 +15,11 @@
 
 namespace bguard {
 
+/// The construction a run uses: `requested`, or for automatic bg when every
+/// curve is polynomial and rbg when any is rational.
+ConstructionId resolve_construction(ConstructionId requested, const CurveSet& input);
+
+/// Runs the construction opt.construction (resolved) on backend B.
 template <Backend B>
 PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const PipelineOptions& opt);
 

@@ -3,8 +3,12 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "backends/predicate_stats.hpp"
+#include "backends/variant.hpp"
 #include "core/curve_set.hpp"
 #include "core/mesh.hpp"
 
@@ -17,6 +21,8 @@ namespace bguard {
 enum class SelfCheck { automatic, always, never };
 
 struct PipelineOptions {
+  ConstructionId construction = ConstructionId::automatic;  ///< element construction (backends/variant.hpp)
+  OPoint o_point = OPoint::midpoint;       ///< RBG: the point o of Def. 5 (Fig. 7)
   Rational mu = Rational(1, 100);          ///< guard offset parameter (Sec. 3.2; default 1e-2, Sec. 5.6)
   DomainMode domain = DomainMode::auto_detect;  ///< overrides the file's mode unless auto
   bool check_input = true;                 ///< run the exact Sec. 3.1 checks first
@@ -31,17 +37,39 @@ enum class Step : int { input = 0, bisect_until_guardable = 1, resolve_envelope_
                         triangulate = 3, curved_elements = 4, straight_elements = 5 };
 const char* step_name(Step s);
 
-struct PipelineStats {
-  double ms_input_checks = 0, ms_step1 = 0, ms_step2 = 0, ms_step3 = 0, ms_step4 = 0, ms_step5 = 0, ms_total = 0;
-  std::size_t input_curves = 0;
-  std::size_t bisections_step1 = 0, bisections_step2 = 0;
-  std::size_t pieces_after_step1 = 0, pieces = 0;
-  std::size_t envelope_tests = 0, envelope_exact_tests = 0;  ///< candidate pairs; those the interval filter left to the exact test
-  std::size_t curved_elements = 0, straight_elements = 0, split_triangles = 0;
-  std::size_t vertices = 0;
-  int max_depth = 0;
-  PredicateStats predicates;
+/// One named stage of the pipeline (libigl/PMP style: a pipeline is a list
+/// of stages, each with its own figures). Keys: "input_checks", "step1" ...
+/// "step5" (later stages, e.g. optimisation, append themselves).
+struct StageStats {
+  std::string key;    ///< short key used in JSON "ms" and rows: "step1"
+  std::string name;   ///< step_name(): "step1_bisect_until_guardable"
+  double ms = 0;
+  std::vector<std::pair<std::string, std::size_t>> counts;  ///< named counters, in insertion order
+  PredicateStats predicates;  ///< predicate calls made during this stage
+
+  std::size_t& count(std::string_view counter);  ///< creates the counter at 0
+  std::size_t get(std::string_view counter) const;  ///< 0 when absent
 };
+
+struct PipelineStats {
+  std::vector<StageStats> stages;  ///< in execution order
+  double ms_total = 0;
+  // Whole-run figures (not owned by a stage).
+  std::size_t input_curves = 0, pieces = 0, vertices = 0;
+  std::size_t curved_elements = 0, straight_elements = 0;
+  int max_depth = 0;
+  int degree = 0;       ///< mesh order (rational meshes: input degree + 1, docs/design.md)
+  PredicateStats predicates;  ///< all stages
+
+  StageStats& stage(std::string_view key);        ///< creates it (with name) if absent
+  const StageStats* find(std::string_view key) const;
+  double ms(std::string_view key) const;          ///< 0 when absent
+  /// A counter of a stage; 0 when absent.
+  std::size_t count(std::string_view key, std::string_view counter) const;
+};
+
+/// The name of a stage key ("step1" -> "step1_bisect_until_guardable").
+std::string stage_name(std::string_view key);
 
 template <class FT>
 struct PipelineResult {
@@ -49,6 +77,7 @@ struct PipelineResult {
   Step failed_step = Step::input;
   std::string reason;          ///< one line: what failed, naming curves where it can
   DomainMode domain = DomainMode::bbox;  ///< the mode actually used
+  ConstructionId construction = ConstructionId::bg;  ///< the construction used (auto resolved)
   Mesh<FT> mesh;
   PipelineStats stats;
 };

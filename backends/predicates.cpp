@@ -230,8 +230,9 @@ bool certainly_separated(const EnvelopeIntervals& p, const EnvelopeIntervals& q)
   CGAL::Protect_FPU_rounding<true> guard;
   for (const auto* e : {&p, &q}) {
     const EnvelopeIntervals& other = e == &p ? q : p;
-    for (std::size_t i = 0; i < 4; ++i)
-      if (all_strictly_right(e->v[i], e->v[(i + 1) % 4], other)) return true;
+    const std::size_t m = e->v.size();
+    for (std::size_t i = 0; i < m; ++i)
+      if (all_strictly_right(e->v[i], e->v[(i + 1) % m], other)) return true;
   }
   return false;
 }

@@ -1,6 +1,7 @@
-// Step (2) of BG Sec. 3.4: while two envelopes intersect except at the
-// curves' shared endpoints, bisect the curve with the larger envelope height
-// (Remark "envelope size"). Terminates by Prop. 3.8.
+// Step (2) of BG Sec. 3.4 / RBG Sec. 4: while two envelopes intersect except
+// at the curves' shared endpoints, bisect the curve with the larger envelope
+// height (Remark "envelope size"; RBG: the tallest element). Terminates by
+// BG Prop. 3.8 (RBG Lemma 7). Envelopes come from the construction.
 //
 // Candidate pairs come from an R-tree over the envelopes' outward-rounded
 // bounding boxes (the paper uses an interval tree, Sec. 5.5), never from an
@@ -18,7 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "backends/piece.hpp"
+#include "backends/bisect_until_guardable.hpp"
+#include "backends/construction.hpp"
 #include "core/memory_budget.hpp"
 #include "backends/pipeline_types.hpp"
 
@@ -31,7 +33,7 @@ namespace bguard {
 template <Backend B>
 bool above_resolution(const Piece<B>& p) {
   const Box2& b = p.box;
-  const auto nx = B::to_interval(p.left.axis.n.x), ny = B::to_interval(p.left.axis.n.y);
+  const auto nx = B::to_interval(p.normal.x), ny = B::to_interval(p.normal.y);
   const double mag = std::max(std::fabs(nx.first), std::fabs(nx.second)) * std::max(std::fabs(b.xmin), std::fabs(b.xmax)) +
                      std::max(std::fabs(ny.first), std::fabs(ny.second)) * std::max(std::fabs(b.ymin), std::fabs(b.ymax));
   return B::resolves(B::to_interval(p.height).second, mag);
@@ -39,9 +41,11 @@ bool above_resolution(const Piece<B>& p) {
 
 /// In: guarded pieces (make_guarded done). Out: the conflict-free set, sorted
 /// by (curve, parameter). Returns "" or the reason of a failure.
-template <Backend B>
-std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const typename B::FT& mu,
-                                       const PipelineOptions& opt, PipelineStats& stats) {
+/// Counters go to `stage` ("bisections", "envelope_tests",
+/// "envelope_exact_tests"); the deepest piece to max_depth.
+template <Backend B, class C>
+std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const ConstructionContext<B>& ctx,
+                                       const PipelineOptions& opt, StageStats& stage, int& max_depth) {
   namespace bg = boost::geometry;
   namespace bgi = boost::geometry::index;
   using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
@@ -57,6 +61,13 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const type
   std::deque<std::size_t> queue;
   for (std::size_t i = 0; i < pieces.size(); ++i) queue.push_back(i);
   std::vector<Entry> hits;
+  // All counters exist before any reference is taken (StageStats::count may grow the list).
+  stage.count("bisections");
+  stage.count("envelope_tests");
+  stage.count("envelope_exact_tests");
+  std::size_t& n_bisections = stage.count("bisections");
+  std::size_t& n_tests = stage.count("envelope_tests");
+  std::size_t& n_exact = stage.count("envelope_exact_tests");
 
   MemoryBudget memory(opt.max_memory);
   auto bisect_at = [&](std::size_t k) -> std::string {
@@ -68,17 +79,32 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const type
     tree.remove(Entry(to_box(pieces[k].box), k));
     alive[k] = 0;
     auto [a, b] = bisect_piece(pieces[k]);
-    ++stats.bisections_step2;
+    ++n_bisections;
+    // BG Lemma 3.6 / RBG Lemma 3 keep a guardable curve's halves guardable
+    // for a fixed point o; RBG's o is each piece's own chord midpoint (Sec. 5),
+    // so a half can lose guardability: it is bisected on as in step (1)
+    // (RBG Lemma 2: it converges), counted as step (2) bisections.
+    std::vector<Piece<B>> children;
     for (Piece<B>* child : {&a, &b}) {
-      if (!make_guarded(*child, mu))
-        return "curve " + std::to_string(child->curve) + ": bisection produced a sub-curve on [" +
-               rational_to_string(child->s0) + ", " + rational_to_string(child->s1) +
-               "] that is not guardable or has a degenerate envelope (numerical rounding; Lemma 3.6 holds exactly)";
+      if (C::guardable(*child, ctx)) {
+        children.push_back(std::move(*child));
+        continue;
+      }
+      std::size_t more = 0;
+      if (std::string err = bisect_until_guardable<B, C>(*child, ctx, opt, children, more); !err.empty())
+        return "curve " + std::to_string(child->curve) + ": " + err;
+      n_bisections += more;
     }
-    for (Piece<B>* child : {&a, &b}) {
+    for (Piece<B>& child : children) {
+      if (!C::make_guarded(child, ctx))
+        return "curve " + std::to_string(child.curve) + ": bisection produced a sub-curve on [" +
+               rational_to_string(child.s0) + ", " + rational_to_string(child.s1) +
+               "] with a degenerate element construction (numerical rounding; exact constructions never degenerate)";
+    }
+    for (Piece<B>& child : children) {
       const std::size_t id = pieces.size();
-      stats.max_depth = std::max(stats.max_depth, child->depth);
-      pieces.push_back(std::move(*child));
+      max_depth = std::max(max_depth, child.depth);
+      pieces.push_back(std::move(child));
       alive.push_back(1);
       tree.insert(Entry(to_box(pieces[id].box), id));
       queue.push_back(id);
@@ -96,9 +122,9 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const type
     for (const Entry& h : hits) {
       const std::size_t j = h.second;
       if (j == i || !alive[j]) continue;
-      ++stats.envelope_tests;
+      ++n_tests;
       if (certainly_separated(pieces[i].envelope_iv, pieces[j].envelope_iv)) continue;
-      ++stats.envelope_exact_tests;
+      ++n_exact;
       if (!envelopes_conflict<B>(pieces[i].envelope, pieces[j].envelope)) continue;
       // Bisect the one with the larger envelope height; on a tie, the piece under test.
       const bool bisect_j = B::compare(pieces[j].height, pieces[i].height) > 0;

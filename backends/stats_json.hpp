@@ -18,8 +18,13 @@ nlohmann::ordered_json stats_counts_json(const PipelineStats& s);
 /// The "predicates" object: filtered predicate invocations and exact fallbacks.
 nlohmann::ordered_json stats_predicates_json(const PipelineStats& s);
 
+/// The "stages" list: per named stage its key, name, ms, counters and predicate figures.
+nlohmann::ordered_json stats_stages_json(const PipelineStats& s);
+
+/// The whole bguard-stats record of `bguard mesh --stats`. `used` is the
+/// construction the run resolved `variant.construction` to.
 std::string mesh_stats_json(bool ok, Step failed_step, const std::string& reason, DomainMode domain,
-                            const PipelineStats& s, const std::string& backend, const std::string& mu,
+                            const PipelineStats& s, const Variant& variant, ConstructionId used,
                             const std::string& input, double ms_read, double ms_write);
 
 }  // namespace bguard

@@ -1,4 +1,5 @@
 // bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]
+//             [--construction auto|bg|rbg|rbg-conepair|rbg-visibility] [--o-point midpoint|p0|below-w|below-half-w]
 //             [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]
 //             [--self-check auto|always|never] [--max-memory SIZE]
 #include <cstdio>
@@ -24,19 +25,27 @@ int usage_error(const std::string& why) {
   std::fprintf(stderr,
                "bguard mesh: %s\n"
                "usage: bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]\n"
+               "                  [--construction auto|bg|rbg|rbg-conepair|rbg-visibility]\n"
+               "                  [--o-point midpoint|p0|below-w|below-half-w]\n"
                "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n"
                "                  [--self-check auto|always|never] [--max-memory SIZE]\n"
                "  --max-memory: resident-memory budget, e.g. 4G or 512M (default: 3/4 of the\n"
-               "                machine's memory); exceeding it fails the running step (exit 4)\n",
+               "                machine's memory); exceeding it fails the running step (exit 4)\n"
+               "  --construction: auto (default) is bg for polynomial input and rbg when any\n"
+               "                curve is rational; --o-point: the point o of RBG Def. 5 (Fig. 7)\n",
                why.c_str());
   return kExitUsage;
 }
 
 template <class FT>
 int finish(const PipelineResult<FT>& r, const std::string& input, const std::string& out, const std::string& stats_path,
-           const std::string& backend, const std::string& mu_text, double ms_read) {
+           const Variant& variant, double ms_read) {
   const int code = r.ok ? kExitOk : (r.failed_step == Step::input ? kExitInvalidInput : kExitStepFailed);
-  std::string meta = "{\"backend\": \"" + backend + "\", \"mu\": \"" + mu_text + "\", \"input\": " +
+  const std::string& backend = variant.backend;
+  const std::string& mu_text = variant.mu;
+  const Variant used{r.construction, variant.backend, variant.mu, variant.o_point};
+  std::string meta = "{\"variant\": \"" + used.name() + "\", \"construction\": \"" + to_string(r.construction) +
+                     "\", \"backend\": \"" + backend + "\", \"mu\": \"" + mu_text + "\", \"input\": " +
                      nlohmann::json(input).dump() + "}";
   double ms_write = 0;
   if (r.ok) {
@@ -51,19 +60,20 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
   }
   if (!stats_path.empty()) {
     try {
-      write_file_atomically(stats_path, mesh_stats_json(r.ok, r.failed_step, r.reason, r.domain, r.stats, backend,
-                                                        mu_text, input, ms_read, ms_write));
+      write_file_atomically(stats_path, mesh_stats_json(r.ok, r.failed_step, r.reason, r.domain, r.stats, variant,
+                                                        r.construction, input, ms_read, ms_write));
     } catch (const IoError& e) {
       std::fprintf(stderr, "bguard mesh: %s\n", e.what());
       return kExitIo;
     }
   }
   if (r.ok) {
-    std::printf("bguard mesh: %s -> %s (%s, mu %s, %s domain): %zu curved + %zu straight elements, degree %d, "
+    std::printf("bguard mesh: %s -> %s (%s, mu %s, %s domain): %zu curved + %zu straight elements, degree %d%s, "
                 "%zu + %zu bisections, %.1f ms\n",
-                input.c_str(), out.c_str(), backend.c_str(), mu_text.c_str(), to_string(r.domain),
-                r.stats.curved_elements, r.stats.straight_elements, r.mesh.degree, r.stats.bisections_step1,
-                r.stats.bisections_step2, r.stats.ms_total);
+                input.c_str(), out.c_str(), used.name().c_str(), mu_text.c_str(), to_string(r.domain),
+                r.stats.curved_elements, r.stats.straight_elements, r.mesh.degree,
+                r.mesh.weights.empty() ? "" : " rational", r.stats.count("step1", "bisections"),
+                r.stats.count("step2", "bisections"), r.stats.ms_total);
   } else {
     std::fprintf(stderr, "bguard mesh: %s: failed in %s: %s\n", input.c_str(), step_name(r.failed_step),
                  r.reason.c_str());
@@ -75,6 +85,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
 
 int run_mesh(int argc, char** argv) {
   std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory;
+  std::string construction = "auto", o_point = "midpoint";
   bool check = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -82,6 +93,8 @@ int run_mesh(int argc, char** argv) {
     if (a == "-o" || a == "--output") { if (!value(out)) return usage_error("-o needs a path"); }
     else if (a == "--backend") { if (!value(backend)) return usage_error("--backend needs a name"); }
     else if (a == "--mu") { if (!value(mu_text)) return usage_error("--mu needs a number"); }
+    else if (a == "--construction") { if (!value(construction)) return usage_error("--construction needs a name"); }
+    else if (a == "--o-point") { if (!value(o_point)) return usage_error("--o-point needs midpoint|p0|below-w|below-half-w"); }
     else if (a == "--domain") { if (!value(domain)) return usage_error("--domain needs auto|closed|bbox"); }
     else if (a == "--stats") { if (!value(stats)) return usage_error("--stats needs a path"); }
     else if (a == "--no-input-check") check = false;
@@ -112,6 +125,13 @@ int run_mesh(int argc, char** argv) {
   else if (self_check == "never") opt.self_check = SelfCheck::never;
   else return usage_error("--self-check must be auto, always or never");
   if (!with_backend(backend, [](auto) {})) return usage_error("unknown backend '" + backend + "' (" + backend_names() + ")");
+  const auto cons = parse_construction(construction);
+  if (!cons) return usage_error("unknown construction '" + construction + "' (auto, " + construction_list() + ")");
+  const auto op = parse_o_point(o_point);
+  if (!op) return usage_error("unknown --o-point '" + o_point + "' (midpoint, p0, below-w, below-half-w)");
+  opt.construction = *cons;
+  opt.o_point = *op;
+  const Variant variant{*cons, backend, mu_text, *op};
 
   const auto t0 = std::chrono::steady_clock::now();
   CurveSet set;
@@ -125,7 +145,8 @@ int run_mesh(int argc, char** argv) {
     if (!stats.empty()) {
       try {
         write_file_atomically(stats, mesh_stats_json(false, Step::input, e.what(), DomainMode::auto_detect,
-                                                     PipelineStats{}, backend, mu_text, input, 0, 0));
+                                                     PipelineStats{}, variant, resolve_construction(*cons, set),
+                                                     input, 0, 0));
       } catch (const IoError&) {
       }
     }
@@ -134,7 +155,7 @@ int run_mesh(int argc, char** argv) {
   const double ms_read = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   int code = kExitInternal;
   with_backend(backend, [&](auto b) {
-    code = finish(run_pipeline<decltype(b)>(set, opt), input, out, stats, backend, mu_text, ms_read);
+    code = finish(run_pipeline<decltype(b)>(set, opt), input, out, stats, variant, ms_read);
   });
   return code;
 }

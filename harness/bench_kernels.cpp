@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "backends/bisect_until_guardable.hpp"
+#include "backends/construction_bg.hpp"
 #include "backends/curved_element.hpp"
 #include "backends/exact_backend.hpp"
 #include "backends/float_backend.hpp"
@@ -74,11 +75,12 @@ void BM_bisect_until_guardable(benchmark::State& st) {
   root.c = u_curve<B>();
   root.w_hat = B::norm(root.c.front() - root.c.back());
   PipelineOptions opt;
+  const ConstructionContext<B> ctx;
   std::size_t bis = 0;
   for (auto _ : st) {
     std::vector<Piece<B>> out;
     bis = 0;
-    benchmark::DoNotOptimize(bisect_until_guardable(root, opt, out, bis));
+    benchmark::DoNotOptimize(bisect_until_guardable<B, BgConstruction<B>>(root, ctx, opt, out, bis));
   }
   st.counters["bisections"] = double(bis);
 }

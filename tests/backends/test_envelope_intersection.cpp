@@ -49,6 +49,7 @@ namespace {
 template <class B>
 EnvelopeIntervals intervals(const Envelope<typename B::FT>& e) {
   EnvelopeIntervals iv;
+  iv.v.resize(4);
   for (std::size_t k = 0; k < 4; ++k) {
     const auto x = B::to_interval(e[k].x), y = B::to_interval(e[k].y);
     iv.v[k] = {x.first, x.second, y.first, y.second};

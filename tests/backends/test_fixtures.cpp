@@ -45,8 +45,8 @@ TYPED_TEST(FixtureTest, ExpectedCountsAndCertifiedByTheVerifier) {
     EXPECT_EQ(to_string(r.domain), fx["domain"].get<std::string>());
     EXPECT_EQ(r.stats.curved_elements, ex["curved"].get<std::size_t>());
     EXPECT_EQ(r.stats.straight_elements, ex["straight"].get<std::size_t>());
-    EXPECT_EQ(r.stats.bisections_step1, ex["bisections_step1"].get<std::size_t>());
-    EXPECT_EQ(r.stats.bisections_step2, ex["bisections_step2"].get<std::size_t>());
+    EXPECT_EQ(r.stats.count("step1", "bisections"), ex["bisections_step1"].get<std::size_t>());
+    EXPECT_EQ(r.stats.count("step2", "bisections"), ex["bisections_step2"].get<std::size_t>());
     // Structural identities of the construction.
     EXPECT_EQ(r.mesh.triangles.size(), r.stats.curved_elements + r.stats.straight_elements);
     EXPECT_EQ(r.mesh.curve_edges.size(), r.stats.curved_elements);

@@ -1,5 +1,6 @@
 // Steps (1) and (2) of BG Sec. 3.4 in isolation, on every backend.
 #include "backends/bisect_until_guardable.hpp"
+#include "backends/construction_bg.hpp"
 #include "backends/resolve_envelope_conflicts.hpp"
 #include "tests/backends/backend_types.hpp"
 
@@ -23,7 +24,7 @@ TYPED_TEST(StepTest, Step1SplitsALoopIntoContiguousGuardablePieces) {
   const Piece<B> loop = root<B>(poly<B>({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}}));
   std::vector<Piece<B>> out;
   std::size_t bisections = 0;
-  ASSERT_EQ(bisect_until_guardable(loop, PipelineOptions{}, out, bisections), "");
+  ASSERT_EQ((bisect_until_guardable<B, BgConstruction<B>>(loop, ConstructionContext<B>{}, PipelineOptions{}, out, bisections)), "");
   ASSERT_GE(out.size(), 2u);
   EXPECT_EQ(bisections, out.size() - 1);  // a binary tree with out.size() leaves
   EXPECT_EQ(out.front().s0, Rational(0));
@@ -45,8 +46,8 @@ TYPED_TEST(StepTest, Step1ReportsTheBudget) {
   opt.max_depth = 1;
   std::vector<Piece<B>> out;
   std::size_t bisections = 0;
-  const std::string err = bisect_until_guardable(
-      root<B>(poly<B>({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 1}, {3, 1}, {3, 3}})), opt, out, bisections);
+  const std::string err = bisect_until_guardable<B, BgConstruction<B>>(
+      root<B>(poly<B>({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 1}, {3, 1}, {3, 3}})), ConstructionContext<B>{}, opt, out, bisections);
   EXPECT_NE(err.find("max_depth"), std::string::npos) << err;
 }
 
@@ -62,10 +63,13 @@ TYPED_TEST(StepTest, Step2LeavesNoConflictingPairAndTilesEachCurve) {
     ASSERT_TRUE(make_guarded(p, mu));
   }
   ASSERT_TRUE(envelopes_conflict<B>(pieces[0].envelope, pieces[1].envelope));
-  PipelineStats stats;
-  ASSERT_EQ(resolve_envelope_conflicts(pieces, mu, PipelineOptions{}, stats), "");
-  EXPECT_GT(stats.bisections_step2, 0u);
-  EXPECT_EQ(pieces.size(), 2 + stats.bisections_step2);
+  StageStats stage;
+  int depth = 0;
+  ConstructionContext<B> ctx;
+  ctx.mu = mu;
+  ASSERT_EQ((resolve_envelope_conflicts<B, BgConstruction<B>>(pieces, ctx, PipelineOptions{}, stage, depth)), "");
+  EXPECT_GT(stage.get("bisections"), 0u);
+  EXPECT_EQ(pieces.size(), 2 + stage.get("bisections"));
   for (std::size_t i = 0; i < pieces.size(); ++i)
     for (std::size_t j = i + 1; j < pieces.size(); ++j)
       EXPECT_FALSE(envelopes_conflict<B>(pieces[i].envelope, pieces[j].envelope)) << i << " vs " << j;

@@ -114,10 +114,60 @@ TEST_F(MeshCli, CoordinatesNear1e300) {
                   {"curve 0", "admissible coordinate range"});
 }
 
-TEST_F(MeshCli, RationalCurvesAreRefusedByThePolynomialBackends) {
-  expect_rejected("rational.json",
-                  R"([{"type": "RationalBezier", "poles": [[0, 0], [1, 1], [2, 0]], "weights": [1, 2, 1], "curve_id": "arc"}])",
-                  kInvalidInput, {"curve 0 (id \"arc\")", "non-unit weights"});
+TEST_F(MeshCli, RationalCurvesAreRefusedByTheBgConstructionOnly) {
+  const std::string arc =
+      R"([{"type": "RationalBezier", "poles": [[0, 0], [1, 1], [2, 0]], "weights": [1, 2, 1], "curve_id": "arc"}])";
+  // bg (BG 2020) is polynomial: a clear refusal naming the curve, no output.
+  const std::string in = write("rational.json", arc);
+  const fs::path out = dir / "rational.mesh.json";
+  for (const char* b : {"exact", "float"}) {
+    const CliRun r = run("mesh " + in + " -o " + out.string() + " --construction bg --backend " + b);
+    EXPECT_EQ(r.code, kInvalidInput) << r.output;
+    for (const char* want : {"curve 0 (id \"arc\")", "rational curve", "construction bg"})
+      EXPECT_NE(r.output.find(want), std::string::npos) << want << " in " << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    // auto resolves to rbg for rational input; the result is certified.
+    const CliRun ok = run("mesh " + in + " -o " + out.string() + " --backend " + b);
+    ASSERT_EQ(ok.code, 0) << ok.output;
+    EXPECT_NE(ok.output.find(std::string("rbg/") + b), std::string::npos) << ok.output;
+    EXPECT_NE(ok.output.find("degree 3 rational"), std::string::npos) << ok.output;
+    const CliRun v = run("verify " + out.string() + " --curves " + in +
+                         (std::string(b) == "float" ? " --conformance rounded" : ""));
+    EXPECT_EQ(v.code, 0) << v.output;
+    fs::remove(out);
+  }
+}
+
+TEST_F(MeshCli, BadRationalInputIsRefusedNamingTheCurve) {
+  struct Case {
+    const char* name;
+    const char* weights;
+    const char* want;
+  };
+  for (const Case& c : {Case{"zero", "[1, 0, 1]", "weight 1 = 0 is not positive"},
+                        Case{"negative", "[1, -2, 1]", "weight 1 = -2 is not positive"},
+                        Case{"count", "[1, 2]", "has 2 weights for 3 poles"},
+                        Case{"nan", "[1, \"nan\", 1]", "weight 1"},
+                        Case{"inf", "[1, \"inf\", 1]", "arc"}}) {
+    const std::string text = std::string(R"([{"type": "RationalBezier", "poles": [[0, 0], [1, 1], [2, 0]], "weights": )") +
+                             c.weights + R"(, "curve_id": "arc"}])";
+    expect_rejected(std::string(c.name) + ".json", text, kInvalidInput, {"arc", c.want});
+  }
+  // An irregular rational curve (coincident poles at its start) is refused by the Sec. 3.1 checks.
+  expect_rejected("irregular.json",
+                  R"([{"type": "RationalBezier", "poles": [[0, 0], [0, 0], [2, 0]], "weights": [1, 3, 1], "curve_id": "arc"}])",
+                  kInvalidInput, {"arc"});
+}
+
+TEST_F(MeshCli, ConstructionAndOPointAreValidated) {
+  const std::string in = write("line.json", R"([{"type": "Line", "start": [0, 0], "end": [1, 1]}])");
+  const std::string out = (dir / "o.json").string();
+  EXPECT_EQ(run("mesh " + in + " -o " + out + " --construction quadratic").code, kUsage);
+  EXPECT_EQ(run("mesh " + in + " -o " + out + " --o-point centre").code, kUsage);
+  const CliRun r = run("mesh " + in + " -o " + out + " --construction rbg --o-point p0");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("rbg/exact+o=p0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("degree 1,"), std::string::npos) << r.output;  // polynomial input stays polynomial
 }
 
 TEST_F(MeshCli, UnreadablePathIsAnIoError) {

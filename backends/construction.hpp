@@ -1,0 +1,45 @@
+// The Construction concept: the element construction of the guarding
+// methods, layered over the numeric Backend concept (backend_concept.hpp) as
+// CGAL's geometry traits sit over its kernels. The pipeline (pipeline.cpp) is
+// generic over both; what is construction-specific lives behind this seam:
+//
+//   C::id                              ConstructionId (backends/variant.hpp)
+//   C::Context                         per-run parameters: mu (in B::FT), o choice
+//   C::guardable(piece, ctx)           step (1): is the piece guardable (BG Def. 3.1 / RBG Def. 5)
+//   C::make_guarded(piece, ctx)        tips, envelope (convex polygon), height, box; false if
+//                                      the construction degenerated (float rounding only)
+//   C::element(piece, side, ctx, net, weights, self_check) -> std::string
+//                                      step (4): the curved element's control net and
+//                                      weights on one side ("" or what failed); with
+//                                      self_check, the construction's own certificate of
+//                                      the premise of its injectivity proof is checked
+//                                      exactly on the net as built
+//
+// Models: BgConstruction (construction_bg.hpp), RbgConstruction with its
+// three placements of the second row (construction_rbg.hpp).
+#pragma once
+
+#include <concepts>
+#include <string>
+
+#include "backends/piece.hpp"
+#include "backends/variant.hpp"
+
+namespace bguard {
+
+template <class B>
+struct ConstructionContext {
+  typename B::FT mu{};
+  OPoint o_point = OPoint::midpoint;
+};
+
+template <class C, class B>
+concept Construction = Backend<B> && requires(Piece<B>& p, const Piece<B>& cp, const ConstructionContext<B>& ctx,
+                                              Vec2<typename B::FT>* net, typename B::FT* weights) {
+  { C::id } -> std::convertible_to<ConstructionId>;
+  { C::guardable(cp, ctx) } -> std::same_as<bool>;
+  { C::make_guarded(p, ctx) } -> std::same_as<bool>;
+  { C::element(cp, 0, ctx, net, weights, true) } -> std::same_as<std::string>;
+};
+
+}  // namespace bguard

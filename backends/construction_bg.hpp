@@ -1,0 +1,40 @@
+// The `bg` construction: polynomial Bézier Guarding, BG 2020 Sec. 3.2-3.3.
+// Guardability is Def. 3.1 (curve_axis.hpp), the guards and the four-corner
+// envelope are make_guarded() (piece.hpp, Def. 3.3-3.5), the element net is
+// Sec. 3.3.1 (curved_element.hpp), the self-check the Prop. 3.9 premise
+// (net_sectors.hpp).
+#pragma once
+
+#include <string>
+
+#include "backends/construction.hpp"
+#include "backends/curved_element.hpp"
+#include "backends/net_sectors.hpp"
+
+namespace bguard {
+
+template <Backend B>
+struct BgConstruction {
+  using FT = typename B::FT;
+  static constexpr ConstructionId id = ConstructionId::bg;
+  using Context = ConstructionContext<B>;
+
+  static bool guardable(const Piece<B>& p, const Context&) { return curve_axis<B>(p.c).has_value(); }
+  static bool make_guarded(Piece<B>& p, const Context& ctx) { return bguard::make_guarded(p, ctx.mu); }
+
+  static std::string element(const Piece<B>& p, int side, const Context&, Vec2<FT>* net, FT* weights,
+                             bool self_check) {
+    const int n = int(p.c.size()) - 1;
+    const bool ok = side == 0 ? curved_element_net<B>(p.c, p.left, net) : curved_element_net<B>(reversed(p.c), p.right, net);
+    if (!ok)
+      return "has a degenerate construction (parallel lines, or the guard not above the control polygon: possible "
+             "only through rounding)";
+    if (self_check && !satisfies_prop39<B>(net, n)) return "violates the Prop. 3.9 premise (numerical degeneracy)";
+    if (weights)
+      for (std::size_t k = 0; k < triangle_point_count(n); ++k) weights[k] = FT(1);
+    return "";
+  }
+};
+
+
+}  // namespace bguard
