@@ -1,5 +1,5 @@
 # harness: the benchmark driver of issue 5 (bguard bench run|merge|worker).
-# Runs every (instance, backend, mu) in an isolated worker process (the bguard
+# Runs every (instance, variant: construction x backend x o-point x mu) in an isolated worker process (the bguard
 # binary itself, `bguard bench worker`), verifies every output with verify/,
 # and appends one JSON line per run to RESULTS_DIR/runs.jsonl (harness/README.md).
 add_library(bguard_harness STATIC

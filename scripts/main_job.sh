@@ -47,7 +47,7 @@ if [ "${#rbg_datasets[@]}" -gt 0 ]; then
   # Rational inputs: the rbg construction (RBG Sec. 3.3); a construction the
   # pipeline cannot run gives honest failure rows, and the report shows them.
   "$bin" bench run --datasets "${rbg_datasets[@]}" --constructions "$rbg_constructions" --backends exact,float \
-    --mu 1e-2 --jobs "$jobs" --timeout 120 --memory 4G --save-meshes 1 --out "$out/results"
+    --mu 1e-2 --jobs "$jobs" --timeout 60 --memory 4G --save-meshes 1 --out "$out/results"
 fi
 kernels="$(dirname "$bin")/bench_kernels"
 if [ -x "$kernels" ]; then

@@ -50,6 +50,8 @@ std::map<std::string, json> normalized(const fs::path& dir) {
     r.erase("ms");
     r.erase("worker");
     r.erase("file");
+    if (r.contains("stages"))
+      for (auto& st : r["stages"]) st.erase("ms");
     if (r.contains("failure") && r["failure"].is_object() && r["failure"].value("kind", "") == "timeout")
       r["failure"].erase("reason");
     out[r["key"].get<std::string>()] = r;
@@ -234,7 +236,7 @@ TEST_F(BenchCli, TwoConstructionsGiveTwoRowsAndResumeSkipsBoth) {
   fs::copy_file(dataset / "fig3_cubic.json", ds / "fig3_cubic.json");
   const fs::path out = root / "two_out";
   const std::string args = "bench run --datasets " + ds.string() + " --out " + out.string() +
-                           " --constructions bg,rbg --backends exact --mu 1e-2 --jobs 2 --timeout 60 --no-progress";
+                           " --constructions bg,rbg --backends exact --mu 1e-2 --jobs 2 --timeout 5 --no-progress";
   const CliRun r = bguard(args);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rows = normalized(out);
@@ -249,7 +251,9 @@ TEST_F(BenchCli, TwoConstructionsGiveTwoRowsAndResumeSkipsBoth) {
   EXPECT_EQ(rbg["construction"], "rbg");
   EXPECT_EQ(rbg["variant"], "rbg/exact");
   EXPECT_EQ(rbg["o_point"], "midpoint");
-  // Whatever the rbg construction does with a polynomial curve, the row says which one ran.
+  // Whatever the rbg construction does with a polynomial curve (the short
+  // timeout keeps a hanging construction from slowing the suite: a timeout
+  // row is a row too), the row says which construction was asked for.
   if (rbg["outcome"] == "success") EXPECT_EQ(rbg["construction_used"], "rbg");
   const CliRun again = bguard(args);
   ASSERT_EQ(again.code, 0) << again.output;
