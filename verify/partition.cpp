@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/bezier.hpp"
+#include "core/rational_bezier.hpp"
 #include "verify/mesh_edges.hpp"
 
 namespace bguard::verify {
@@ -51,6 +53,127 @@ int polygon_winding(const std::vector<Vec2<Rational>>& poly, const Vec2<Rational
     }
   }
   return wn;
+}
+
+/// Euclidean control points of a homogeneous curve (weights non-zero).
+Poly<Rational> points_of(const HomogeneousCurve& h) {
+  Poly<Rational> p;
+  p.reserve(h.xy.size());
+  for (std::size_t i = 0; i < h.xy.size(); ++i) p.push_back({h.xy[i].x / h.w[i], h.xy[i].y / h.w[i]});
+  return p;
+}
+
+bool positive_weights(const std::vector<Rational>& w) {
+  return std::all_of(w.begin(), w.end(), [](const Rational& x) { return sgn(x) > 0; });
+}
+
+/// Positive weights c * rho^i: a Möbius reparametrisation of the polynomial
+/// curve on the Euclidean control points (same trace, same direction).
+bool geometric_weights(const std::vector<Rational>& w) {
+  if (!positive_weights(w)) return false;
+  for (std::size_t i = 1; i + 1 < w.size(); ++i)
+    if (w[i] * w[i] != w[i - 1] * w[i + 1]) return false;
+  return true;
+}
+
+HomogeneousCurve reversed(HomogeneousCurve h) {
+  std::reverse(h.xy.begin(), h.xy.end());
+  std::reverse(h.w.begin(), h.w.end());
+  return h;
+}
+
+/// add_chords for a rational piece with positive weights (homogeneous form):
+/// the piece lies in the convex hull of its Euclidean control points, so the
+/// same bounding-box argument holds; subdivision is rational de Casteljau on
+/// the homogeneous points (RBG eqs. 2-3), which keeps the weights positive.
+bool add_chords(const HomogeneousCurve& h, const Vec2<Rational>& q, int depth, std::vector<Vec2<Rational>>& chain) {
+  const Poly<Rational> c = points_of(h);
+  Rational xmin = c[0].x, xmax = c[0].x, ymin = c[0].y, ymax = c[0].y;
+  for (const auto& p : c) {
+    xmin = std::min(xmin, p.x); xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y); ymax = std::max(ymax, p.y);
+  }
+  if (q.x < xmin || q.x > xmax || q.y < ymin || q.y > ymax) {
+    chain.push_back(c.back());
+    return true;
+  }
+  if (depth == 0) return false;
+  auto [l, r] = bisect(h);
+  return add_chords(l, q, depth - 1, chain) && add_chords(r, q, depth - 1, chain);
+}
+
+/// One rational piece of a boundary loop in the area enclosure below.
+struct AreaPiece {
+  HomogeneousCurve h;
+  Rational chord;       ///< integral of x dy along the chord P_0 -> P_n
+  Rational bound;       ///< |integral of x dy along the piece - chord| <= bound
+  bool bounded = true;  ///< false when the chord is degenerate (P_0 = P_n, not a point)
+};
+
+/// The signed area A of the closed path "piece, then its chord back" is
+/// invariant under rigid motions; in coordinates s along the chord D = P_n - P_0
+/// and d across it (both scaled by |D|), A = -integral of d ds over the piece
+/// (d = 0 on the chord). With positive weights the piece lies in the convex
+/// hull of its control points, so |d| <= max_i |cross(D, P_i - P_0)| / |D|, and
+/// (variation diminishing: a line s = const meets the piece no more often than
+/// the control polygon) the total variation of s is at most
+/// sum_i |dot(D, P_{i+1} - P_i)| / |D|. Hence |A| <= max|cross| * sum|dot| / |D|^2,
+/// a rational bound that shrinks like h^3 under subdivision.
+AreaPiece area_piece(HomogeneousCurve h) {
+  AreaPiece a;
+  const Poly<Rational> p = points_of(h);
+  const Vec2<Rational>& p0 = p.front();
+  const Vec2<Rational>& pn = p.back();
+  a.chord = (p0.x + pn.x) * (pn.y - p0.y) / 2;
+  const Vec2<Rational> D = pn - p0;
+  const Rational dd = dot(D, D);
+  if (sgn(dd) == 0) {
+    a.bounded = std::all_of(p.begin(), p.end(), [&](const Vec2<Rational>& x) { return x == p0; });  // a point: A = 0
+  } else {
+    Rational maxd, tv;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      maxd = std::max(maxd, Rational(abs(cross(D, p[i] - p0))));
+      if (i + 1 < p.size()) tv += abs(dot(D, p[i + 1] - p[i]));
+    }
+    a.bound = maxd * tv / dd;
+  }
+  a.h = std::move(h);
+  return a;
+}
+
+/// Exact sign of exact + the integral of x dy along the rational `pieces`
+/// (positive weights): the chords' integrals plus the enclosure of each
+/// piece's deviation from its chord, bisecting the pieces with the largest
+/// bounds until the enclosure excludes 0. +1 / -1 / 0 (then exactly 0: every
+/// piece is straight), nullopt when more than `max_pieces` pieces would be needed.
+std::optional<int> area_sign(const Rational& exact, std::vector<HomogeneousCurve> pieces, std::size_t max_pieces) {
+  std::vector<AreaPiece> cur;
+  cur.reserve(pieces.size());
+  for (auto& h : pieces) cur.push_back(area_piece(std::move(h)));
+  for (;;) {
+    Rational total = exact, err;
+    bool bounded = true;
+    for (const AreaPiece& a : cur) {
+      total += a.chord;
+      if (a.bounded) err += a.bound;
+      else bounded = false;
+    }
+    if (bounded && (abs(total) > err || sgn(err) == 0)) return sgn(total);
+    // Bisect the unbounded pieces and those at or above the mean bound.
+    const Rational mean = cur.empty() ? Rational(0) : err / Rational(static_cast<long>(cur.size()));
+    std::vector<AreaPiece> next;
+    for (AreaPiece& a : cur) {
+      if (!a.bounded || (sgn(a.bound) > 0 && a.bound >= mean)) {
+        auto [l, r] = bisect(a.h);
+        next.push_back(area_piece(std::move(l)));
+        next.push_back(area_piece(std::move(r)));
+      } else {
+        next.push_back(std::move(a));
+      }
+      if (next.size() > max_pieces) return std::nullopt;
+    }
+    cur = std::move(next);
+  }
 }
 
 }  // namespace
@@ -104,6 +227,17 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
     Poly<Rational> p(n + 1);
     for (int s = 0; s <= n; ++s) p[s] = mesh.control_points[t * per + epos[e][s]];
     return p;
+  };
+  // Rational meshes: the edge in homogeneous form (w x, w y; w).
+  auto edge_homogeneous = [&](std::size_t t, int e) {
+    HomogeneousCurve h;
+    h.xy.resize(n + 1);
+    h.w.resize(n + 1);
+    for (int s = 0; s <= n; ++s) {
+      h.w[s] = mesh.weights[t * per + epos[e][s]];
+      h.xy[s] = h.w[s] * mesh.control_points[t * per + epos[e][s]];
+    }
+    return h;
   };
 
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -255,57 +389,107 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
                                         " is traversed in both directions or by two boundary loops");
       }
     }
-    if (dir_ok && !rational) {
-      loop_area.assign(loops.size(), Rational(0));
+    if (dir_ok) {
+      // Loop areas: exact integrals of the polynomial pieces (and of rational
+      // pieces with Möbius weights, which are reparametrised polynomial
+      // curves) plus, for genuinely rational pieces, an exact enclosure that
+      // decides the sign (area_sign; their area is not rational in general).
+      std::vector<Rational> exact_part(loops.size());
+      std::vector<std::vector<HomogeneousCurve>> pieces(loops.size());
+      bool weights_ok = true;
       if (mode == ConformanceMode::exact) {
         for (const auto& [c, ld] : curve_loop_dir) {
           const InputCurve& ic = curves.curves[c];
-          if (!ic.is_polynomial()) continue;
-          loop_area[ld.first] += ld.second * integral_x_dy(restrict_to(ic.poles, ic.t_start, ic.t_end));
+          if (ic.is_polynomial()) {
+            exact_part[ld.first] += ld.second * integral_x_dy(restrict_to(ic.poles, ic.t_start, ic.t_end));
+            continue;
+          }
+          HomogeneousCurve h = restrict_to(homogeneous(ic), ic.t_start, ic.t_end);
+          if (!positive_weights(h.w)) weights_ok = false;
+          else if (geometric_weights(h.w)) exact_part[ld.first] += ld.second * integral_x_dy(points_of(h));
+          else pieces[ld.first].push_back(ld.second > 0 ? std::move(h) : reversed(std::move(h)));
         }
       } else {
         // The rounded domain: its boundary is the mesh's boundary edges.
         for (std::size_t a = 0; a < loops.size(); ++a) {
           std::vector<Rational> terms;
           terms.reserve(loops[a].size());
-          for (std::size_t k : loops[a]) terms.push_back(integral_x_dy(edge_poly(std::size_t(boundary[k].t), boundary[k].e)));
-          loop_area[a] = balanced_sum(std::move(terms));
+          for (std::size_t k : loops[a]) {
+            const std::size_t t = std::size_t(boundary[k].t);
+            const int e = boundary[k].e;
+            if (!rational) {
+              terms.push_back(integral_x_dy(edge_poly(t, e)));
+              continue;
+            }
+            HomogeneousCurve h = edge_homogeneous(t, e);
+            if (!positive_weights(h.w)) weights_ok = false;
+            else if (geometric_weights(h.w)) terms.push_back(integral_x_dy(edge_poly(t, e)));
+            else pieces[a].push_back(std::move(h));
+          }
+          exact_part[a] = balanced_sum(std::move(terms));
         }
       }
       // Nesting depth: how many other loops wind around a point of this loop.
       loop_depth.assign(loops.size(), 0);
-      bool decided = true;
+      bool decided = weights_ok;
       for (std::size_t a = 0; a < loops.size() && decided && loops.size() > 1; ++a) {
         const Half& h = boundary[loops[a][0]];
-        const Vec2<Rational> q = evaluate(edge_poly(std::size_t(h.t), h.e), Rational(1, 2));
+        const Vec2<Rational> q = rational ? points_of(bisect(edge_homogeneous(std::size_t(h.t), h.e)).first).back()
+                                          : evaluate(edge_poly(std::size_t(h.t), h.e), Rational(1, 2));
         for (std::size_t b = 0; b < loops.size() && decided; ++b) {
           if (a == b) continue;
           std::vector<Vec2<Rational>> chain;
-          for (std::size_t k : loops[b])
-            if (!add_chords(edge_poly(std::size_t(boundary[k].t), boundary[k].e), q, 48, chain)) decided = false;
+          for (std::size_t k : loops[b]) {
+            const std::size_t t = std::size_t(boundary[k].t);
+            const int e = boundary[k].e;
+            if (!(rational ? add_chords(edge_homogeneous(t, e), q, 48, chain) : add_chords(edge_poly(t, e), q, 48, chain)))
+              decided = false;
+          }
           if (decided && polygon_winding(chain, q) != 0) ++loop_depth[a];
         }
       }
-      if (!decided) {
+      if (!weights_ok) {
+        // No convex hull property: nothing is decided here (the regularity
+        // check rejects non-positive mesh weights; one loop needs no test).
+        if (loops.size() > 1)
+          r.add("loop_nesting", "a boundary piece has a non-positive weight: loop nesting and orientation are not decided",
+                -1, CheckStatus::undecided);
+      } else if (!decided) {
         r.add("loop_nesting", "the nesting of the boundary loops could not be decided within the subdivision budget",
               -1, CheckStatus::undecided);
       } else {
+        bool all_exact = true;
+        loop_area.assign(loops.size(), Rational(0));
         for (std::size_t a = 0; a < loops.size(); ++a) {
+          int sign = 0;
+          if (pieces[a].empty()) {
+            loop_area[a] = exact_part[a];
+            sign = sgn(exact_part[a]);
+          } else {
+            all_exact = false;
+            const std::size_t budget = 64 * pieces[a].size() + 4096;
+            const std::optional<int> s = area_sign(exact_part[a], std::move(pieces[a]), budget);
+            if (!s) {
+              // One loop: its orientation is forced by the positive elements
+              // (the preimage count equals the boundary's winding number,
+              // which cannot be negative), so only several loops need it.
+              if (loops.size() > 1)
+                r.add("loop_orientation_undecided", "the orientation of boundary loop " + std::to_string(a) +
+                                                        " (rational pieces) was not decided within the subdivision budget",
+                      -1, CheckStatus::undecided);
+              continue;
+            }
+            sign = *s;
+          }
           const int want = loop_depth[a] % 2 == 0 ? 1 : -1;
-          if (sgn(loop_area[a]) != want)
+          if (sign != want)
             r.add("loop_orientation", "boundary loop " + std::to_string(a) + " (nesting depth " +
                                           std::to_string(loop_depth[a]) + ") is oriented " +
-                                          (sgn(loop_area[a]) > 0 ? "counter-clockwise" : "clockwise") +
+                                          (sign > 0 ? "counter-clockwise" : sign < 0 ? "clockwise" : "with zero area") +
                                           ": the mesh lies on the wrong side of it");
         }
+        if (!all_exact) loop_area.clear();  // no exact area for the cross-check
       }
-    } else if (dir_ok && rational && loops.size() > 1) {
-      // One loop: its orientation is forced by the positive elements (the
-      // preimage count equals the boundary's winding number, which cannot be
-      // negative). Several rational loops need an exact orientation test that
-      // is not implemented: undecided, never valid.
-      r.add("loop_nesting", "orientation of nested rational boundary loops is not certified by this version", -1,
-            CheckStatus::undecided);
     }
   }
 

@@ -14,8 +14,17 @@
 //  * closed mode: boundary edges are exactly the tagged edges of boundary-role
 //    curves (their coverage is counted by the conformance check); each boundary
 //    loop is oriented counter-clockwise iff its nesting depth is even (outer
-//    loops CCW, holes CW), decided by the exact sign of the loop's area
-//    (polynomial) and exact winding numbers (bbox subdivision of the loops);
+//    loops CCW, holes CW), decided by the exact sign of the loop's area and
+//    exact winding numbers (bbox subdivision of the loops; rational edges by
+//    rational de Casteljau on homogeneous points, positive weights: convex
+//    hull property). Polynomial pieces (and rational ones with Möbius weights
+//    c rho^i) have exact rational areas; a genuinely rational piece's area is
+//    enclosed exactly: the integral of x dy along its chord plus a rational
+//    bound on the area between the piece and its chord (partition.cpp,
+//    area_piece), its pieces bisected until the enclosure of the loop's area
+//    excludes 0 (undecided, code loop_orientation_undecided, only when a
+//    subdivision budget runs out with several loops: one loop's orientation
+//    is forced by the positive elements);
 //  * bbox mode: boundary edges lie on the rectangle's sides, run
 //    counter-clockwise and tile each side exactly once;
 //  * every interior vertex is wrapped exactly once (the corner sectors of its
@@ -53,7 +62,7 @@ struct PartitionFigures {
 /// Codes: degenerate_triangle, non_manifold_edge, inconsistent_orientation,
 /// non_manifold_vertex, boundary_not_on_domain, boundary_curve_inside,
 /// boundary_coverage, boundary_direction, loop_orientation, vertex_winding,
-/// area_mismatch; undecided: loop_nesting.
+/// area_mismatch; undecided: loop_nesting, loop_orientation_undecided.
 CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, PartitionFigures* figures = nullptr,
                             ConformanceMode mode = ConformanceMode::exact);
 
