@@ -99,6 +99,9 @@ pid_t spawn(const DriverOptions& opt, Running& r) {
     ::setrlimit(RLIMIT_CORE, &core);
     ::signal(SIGINT, SIG_IGN);  // the driver decides; Ctrl-C reaches the whole group
     ::execv(opt.exe.c_str(), argv.data());
+    // The row's reason then names the cause (e.g. the binary was being rebuilt).
+    const std::string msg = "cannot exec the worker " + opt.exe + ": " + std::strerror(errno) + "\n";
+    (void)!::write(2, msg.data(), msg.size());
     ::_exit(127);
   }
   ::close(outp[1]);
