@@ -82,13 +82,7 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
   const V& o = g.o;
   const V& d = g.axis.d;
   const V& nn = g.axis.n;
-  // Paper index (i, j) -> layout (a-count = k, b-count = i, c-count = j).
-  auto put = [&](int i, int j, const V& v) { net[bernstein_index(n, n - i - j, i)] = v; };
-  for (int i = 0; i <= n; ++i) put(i, 0, c[i]);
-  if (n == 1) {
-    put(0, 1, o);
-    return true;
-  }
+  if (n == 1) return complete_curved_net<B>(c, o, d, {}, net);  // the straight triangle itself
   // r: where the boundary ray p_{n-1} + t s^+ of cone V_{n-1} meets p_n o.
   const V e_po = o - p0, e_pn = o - pn;
   V r = pn;
