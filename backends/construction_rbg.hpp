@@ -1,5 +1,5 @@
-// The RBG constructions: Rational Bézier Guarding, RBG 2022 Sec. 3.2-3.3
-// (`rbg`) and the cone-pair placement of App. A (`rbg-conepair`).
+// The RBG construction `rbg`: Rational Bézier Guarding, RBG 2022 Sec. 3.2-3.3.
+// (The App. A placements, rbg-conepair and rbg-visibility, are not built yet.)
 //
 // A piece is seen from one side as a rational curve (p_i, w_i), i = 0..n, in
 // its unit-end-weight form (w_0 = w_n = 1, core/rational_bezier.hpp); the
@@ -150,17 +150,19 @@ inline std::optional<Vec2<Rational>> lowest_point(const std::vector<HalfPlane<Ra
       const Rational hx = dot(up, *x);
       if (!best || hx < best_h) best = *x, best_h = hx;
     }
-  // One half-plane alone (all boundary lines parallel) has no vertex; its
-  // lowest point along `up` is unbounded only if up is on its boundary, which
-  // the strict recession condition excludes; then the apex line's foot is any
-  // point of it: take the apex.
-  if (!best && !hs.empty()) best = hs.front().a;
+  // All boundary lines parallel (a straight piece: v+ = v-, and its
+  // auxiliary points on the same line) give no vertex; the region is then the
+  // half-plane of the innermost line, and every point of that line is lowest
+  // (up is transversal to it). That line is the binding one: the apex that
+  // no other half-plane excludes.
+  if (!best)
+    for (const auto& h : hs) {
+      bool inside = true;
+      for (const auto& g : hs)
+        if (sgn(cross(g.u, h.a - g.a)) < 0) { inside = false; break; }
+      if (inside) return h.a;
+    }
   return best;
-}
-
-template <class FT>
-Vec2<Rational> to_exact(const Vec2<FT>& v) {
-  return convert<Rational>(v);
 }
 
 /// The lowest point of R in B's numbers (computed exactly, then rounded).
@@ -209,7 +211,7 @@ bool satisfies_rbg_premise(const Vec2<typename B::FT>* net, const typename B::FT
   using FT = typename B::FT;
   const std::size_t m = triangle_point_count(n);
   std::vector<Vec2<FT>> aux(m);
-  for (std::size_t k = 0; k < m; ++k) aux[k] = weights ? Vec2<FT>(o + weights[k] * (net[k] - o)) : net[k];
+  for (std::size_t k = 0; k < m; ++k) aux[k] = o + weights[k] * (net[k] - o);
   if (!satisfies_prop39<B>(aux.data(), n)) return false;
   for (int i = 1; i <= n; ++i)
     for (int j = 0; j <= n - i; ++j) {
@@ -258,20 +260,19 @@ Envelope<typename B::FT> hull_envelope(std::vector<Vec2<typename B::FT>> pts, co
 
 }  // namespace rbg
 
-/// The RBG constructions. `Id` selects the placement of the second row:
-/// ConstructionId::rbg (Sec. 3.3) or ConstructionId::rbg_conepair (App. A).
-template <Backend B, ConstructionId Id>
+/// The `rbg` construction (Sec. 3.3): the second row in the common
+/// intersection of all cones. (The App. A placements are not built yet.)
+template <Backend B>
 struct RbgConstruction {
   using FT = typename B::FT;
   using V = Vec2<FT>;
-  static constexpr ConstructionId id = Id;
+  static constexpr ConstructionId id = ConstructionId::rbg;
   using Context = ConstructionContext<B>;
 
   /// The piece as seen from `side` (0 left, 1 right: reversed).
   static std::optional<rbg::SideFrame<B>> frame(const Piece<B>& p, int side, const Context& ctx) {
     if (side == 0) return rbg::side_frame<B>(p.c, p.w, ctx.o_point);
-    std::vector<FT> rw(p.w.rbegin(), p.w.rend());
-    return rbg::side_frame<B>(reversed(p.c), std::move(rw), ctx.o_point);
+    return rbg::side_frame<B>(reversed(p.c), std::vector<FT>(p.w.rbegin(), p.w.rend()), ctx.o_point);
   }
 
   static bool guardable(const Piece<B>& p, const Context& ctx) {
@@ -279,7 +280,6 @@ struct RbgConstruction {
       if (!(side == 0 ? p.guard_left : p.guard_right)) continue;
       if (!frame(p, side, ctx)) return false;
     }
-    // A one-sided piece still needs a guardable control polygon for its hull.
     return true;
   }
 

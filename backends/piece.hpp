@@ -72,15 +72,19 @@ bool finish_envelope(Piece<B>& p) {
   return true;
 }
 
-/// The element representation of a rational piece from its exact
-/// homogeneous form: the unit-end-weight form in B's numbers.
+/// The element representation of a rational piece: its exact
+/// unit-end-weight form `f` (of p.hom) in B's numbers.
 template <Backend B>
-void set_rational_form(Piece<B>& p) {
-  const RationalPoly<Rational> f = unit_end_weight_form(*p.hom);
+void set_rational_form(Piece<B>& p, const RationalPoly<Rational>& f) {
   p.c.clear();
   p.w.clear();
   for (const auto& v : f.p) p.c.push_back({B::from_rational(v.x), B::from_rational(v.y)});
   for (const auto& x : f.w) p.w.push_back(B::from_rational(x));
+}
+/// The same, computing the form from p.hom.
+template <Backend B>
+void set_rational_form(Piece<B>& p) {
+  set_rational_form(p, unit_end_weight_form(*p.hom));
 }
 
 /// Computes guards, envelope and box of a guardable piece. Precondition:

@@ -77,7 +77,6 @@ class Mesher {
         const PredicateStats before = predicate_stats();
         const auto t0 = Clock::now();
         ok = (this->*st.fn)();
-        stage_ = &res_.stats.stage(st.key);
         stage_->ms = ms_since(t0);
         stage_->predicates.invocations = predicate_stats().invocations - before.invocations;
         stage_->predicates.exact_fallbacks = predicate_stats().exact_fallbacks - before.exact_fallbacks;
@@ -130,13 +129,15 @@ class Mesher {
     degree_ = int(set_.max_degree()) + (rational_ ? 1 : 0);
     exact_curves_.reserve(set_.curves.size());
     hom_curves_.resize(set_.curves.size());
+    exact_forms_.resize(set_.curves.size());
     for (std::size_t k = 0; k < set_.curves.size(); ++k) {
       const InputCurve& c = set_.curves[k];
       if (c.is_polynomial()) {
         exact_curves_.push_back(elevate_to(restrict_to(c.poles, c.t_start, c.t_end), std::size_t(degree_)));
       } else {
         hom_curves_[k] = restrict_to(elevate_to(homogeneous(c), set_.max_degree()), c.t_start, c.t_end);
-        exact_curves_.push_back(unit_end_weight_form(*hom_curves_[k]).p);
+        exact_forms_[k] = unit_end_weight_form(*hom_curves_[k]);
+        exact_curves_.push_back(exact_forms_[k].p);
       }
     }
     const DomainMode requested = opt_.domain != DomainMode::auto_detect ? opt_.domain : set_.domain;
@@ -162,11 +163,10 @@ class Mesher {
       r.weights.clear();
       if (hom_curves_[k]) {
         roots[k].hom = *hom_curves_[k];
-        set_rational_form(roots[k]);
-        const RationalPoly<Rational> f = unit_end_weight_form(*hom_curves_[k]);
+        set_rational_form(roots[k], exact_forms_[k]);
         for (std::size_t i = 0; i < roots[k].w.size(); ++i) {
           r.weights.push_back(B::to_rational(roots[k].w[i]));
-          rounded = rounded || r.weights.back() != f.w[i];
+          rounded = rounded || r.weights.back() != exact_forms_[k].w[i];
         }
       } else {
         roots[k].c = B::curve_points(exact_curves_[k], roots[k].companion);
@@ -235,6 +235,7 @@ class Mesher {
 
   // --- step (3)
   bool step3() {
+    std::size_t& splits = stage_->count("split_triangles");
     std::vector<std::pair<std::size_t, std::size_t>> constraints;
     for (std::size_t i = 0; i < pieces_.size(); ++i) {
       const Piece<B>& p = pieces_[i];
@@ -289,9 +290,8 @@ class Mesher {
       straight_.push_back({f[0], f[1], mi});
       straight_.push_back({f[1], f[2], mi});
       straight_.push_back({f[2], f[0], mi});
-      ++stage_->count("split_triangles");
+      ++splits;
     }
-    stage_->count("split_triangles");
     stage_->count("triangles") = tri.faces.size();
     return true;
   }
@@ -439,6 +439,7 @@ class Mesher {
   bool self_check_ = true;
   std::vector<Poly<Rational>> exact_curves_;  ///< per curve: the exact (element-form) control points
   std::vector<std::optional<HomogeneousCurve>> hom_curves_;  ///< rational curves: exact homogeneous restriction
+  std::vector<RationalPoly<Rational>> exact_forms_;  ///< rational curves: its unit-end-weight form (points = exact_curves_)
   DomainSides sides_;
   std::vector<Piece<B>> pieces_;
   std::vector<V> vertices_;
@@ -466,7 +467,7 @@ PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const Pipelin
   try {
     switch (resolve_construction(opt.construction, input)) {
       case ConstructionId::rbg:
-        return Mesher<B, RbgConstruction<B, ConstructionId::rbg>>(input, opt).run();
+        return Mesher<B, RbgConstruction<B>>(input, opt).run();
       case ConstructionId::rbg_conepair:
       case ConstructionId::rbg_visibility: {
         PipelineResult<typename B::FT> r;

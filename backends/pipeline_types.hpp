@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -44,7 +45,9 @@ struct StageStats {
   std::string key;    ///< short key used in JSON "ms" and rows: "step1"
   std::string name;   ///< step_name(): "step1_bisect_until_guardable"
   double ms = 0;
-  std::vector<std::pair<std::string, std::size_t>> counts;  ///< named counters, in insertion order
+  /// Named counters in insertion order. A deque: a reference from count()
+  /// stays valid when later counters are added.
+  std::deque<std::pair<std::string, std::size_t>> counts;
   PredicateStats predicates;  ///< predicate calls made during this stage
 
   std::size_t& count(std::string_view counter);  ///< creates the counter at 0

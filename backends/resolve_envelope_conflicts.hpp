@@ -61,10 +61,6 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const Cons
   std::deque<std::size_t> queue;
   for (std::size_t i = 0; i < pieces.size(); ++i) queue.push_back(i);
   std::vector<Entry> hits;
-  // All counters exist before any reference is taken (StageStats::count may grow the list).
-  stage.count("bisections");
-  stage.count("envelope_tests");
-  stage.count("envelope_exact_tests");
   std::size_t& n_bisections = stage.count("bisections");
   std::size_t& n_tests = stage.count("envelope_tests");
   std::size_t& n_exact = stage.count("envelope_exact_tests");

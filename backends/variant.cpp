@@ -3,49 +3,51 @@
 namespace bguard {
 
 namespace {
-struct ConstructionEntry {
-  ConstructionId id;
+/// A registry entry: a value and its name (one table per enumeration).
+template <class T>
+struct Named {
+  T id;
   const char* name;
 };
-constexpr ConstructionEntry kConstructions[] = {{ConstructionId::bg, "bg"},
-                                                {ConstructionId::rbg, "rbg"},
-                                                {ConstructionId::rbg_conepair, "rbg-conepair"},
-                                                {ConstructionId::rbg_visibility, "rbg-visibility"}};
-struct OPointEntry {
-  OPoint id;
-  const char* name;
-};
-constexpr OPointEntry kOPoints[] = {{OPoint::midpoint, "midpoint"},
-                                    {OPoint::p0, "p0"},
-                                    {OPoint::below_w, "below-w"},
-                                    {OPoint::below_half_w, "below-half-w"}};
+constexpr Named<ConstructionId> kConstructions[] = {{ConstructionId::bg, "bg"},
+                                                    {ConstructionId::rbg, "rbg"},
+                                                    {ConstructionId::rbg_conepair, "rbg-conepair"},
+                                                    {ConstructionId::rbg_visibility, "rbg-visibility"}};
+constexpr Named<OPoint> kOPoints[] = {{OPoint::midpoint, "midpoint"},
+                                      {OPoint::p0, "p0"},
+                                      {OPoint::below_w, "below-w"},
+                                      {OPoint::below_half_w, "below-half-w"}};
+
+template <class T, std::size_t N>
+const char* name_of(const Named<T> (&table)[N], T id) {
+  for (const auto& e : table)
+    if (e.id == id) return e.name;
+  return "?";
+}
+template <class T, std::size_t N>
+std::optional<T> parse_name(const Named<T> (&table)[N], std::string_view text) {
+  for (const auto& e : table)
+    if (text == e.name) return e.id;
+  return std::nullopt;
+}
+template <class T, std::size_t N>
+std::string list_names(const Named<T> (&table)[N]) {
+  std::string s;
+  for (const auto& e : table) s += (s.empty() ? "" : ", ") + std::string(e.name);
+  return s;
+}
 }  // namespace
 
 const char* to_string(ConstructionId c) {
-  if (c == ConstructionId::automatic) return "auto";
-  for (const auto& e : kConstructions)
-    if (e.id == c) return e.name;
-  return "?";
+  return c == ConstructionId::automatic ? "auto" : name_of(kConstructions, c);
 }
-
-const char* to_string(OPoint o) {
-  for (const auto& e : kOPoints)
-    if (e.id == o) return e.name;
-  return "?";
-}
+const char* to_string(OPoint o) { return name_of(kOPoints, o); }
 
 std::optional<ConstructionId> parse_construction(std::string_view text) {
   if (text == "auto") return ConstructionId::automatic;
-  for (const auto& e : kConstructions)
-    if (text == e.name) return e.id;
-  return std::nullopt;
+  return parse_name(kConstructions, text);
 }
-
-std::optional<OPoint> parse_o_point(std::string_view text) {
-  for (const auto& e : kOPoints)
-    if (text == e.name) return e.id;
-  return std::nullopt;
-}
+std::optional<OPoint> parse_o_point(std::string_view text) { return parse_name(kOPoints, text); }
 
 const std::vector<std::string>& construction_names() {
   static const std::vector<std::string> names = [] {
@@ -56,12 +58,8 @@ const std::vector<std::string>& construction_names() {
   return names;
 }
 
-std::string construction_list() {
-  std::string s;
-  for (const auto& n : construction_names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
+std::string construction_list() { return list_names(kConstructions); }
+std::string o_point_list() { return list_names(kOPoints); }
 std::string Variant::name() const {
   std::string s = std::string(to_string(construction)) + "/" + backend;
   if (o_point != OPoint::midpoint) s += std::string("+o=") + to_string(o_point);

@@ -34,6 +34,8 @@ std::optional<OPoint> parse_o_point(std::string_view text);
 const std::vector<std::string>& construction_names();
 /// "bg, rbg, rbg-conepair, rbg-visibility" (for messages).
 std::string construction_list();
+/// "midpoint, p0, below-w, below-half-w" (for messages).
+std::string o_point_list();
 /// True for the RBG constructions (they accept rational curves).
 inline bool is_rational_construction(ConstructionId c) {
   return c == ConstructionId::rbg || c == ConstructionId::rbg_conepair || c == ConstructionId::rbg_visibility;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,6 @@ const char* kUsage =
     "timeout 600 s; memory 4G per worker; save-meshes 1 (meshes of the first K instances per\n"
     "dataset, for the report's pictures).\n";
 
-const char* kOPointList = "midpoint, p0, below-w, below-half-w";
 
 int usage_error(const std::string& why) {
   std::fprintf(stderr, "bguard bench: %s\n%s", why.c_str(), kUsage);
@@ -59,6 +59,19 @@ std::string self_exe() {
   return buf;
 }
 
+/// Parses the list "a,b,c" with `parse` (a registry lookup of
+/// backends/variant.hpp) into `out`; the first unknown name, if any.
+template <class T, class Parse>
+std::optional<std::string> parse_names(const std::string& list, Parse parse, std::vector<T>& out) {
+  out.clear();
+  for (const auto& item : harness::split_list(list)) {
+    const std::optional<T> id = parse(item);
+    if (!id) return item;
+    out.push_back(*id);
+  }
+  return std::nullopt;
+}
+
 int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
   harness::DriverOptions opt;
   opt.memory_bytes = std::uint64_t(4) << 30;
@@ -71,20 +84,12 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
       while (i + 1 < argc && argv[i + 1][0] != '-') opt.datasets.push_back(argv[++i]);
     } else if (a == "--constructions" || a == "--construction") {
       if (!value(v)) return usage_error("--constructions needs a list");
-      opt.constructions.clear();
-      for (const auto& c : harness::split_list(v)) {
-        const auto id = parse_construction(c);
-        if (!id) return usage_error("unknown construction '" + c + "' (auto, " + construction_list() + ")");
-        opt.constructions.push_back(*id);
-      }
+      if (const auto bad = parse_names(v, parse_construction, opt.constructions))
+        return usage_error("unknown construction '" + *bad + "' (auto, " + construction_list() + ")");
     } else if (a == "--o-points" || a == "--o-point") {
       if (!value(v)) return usage_error("--o-points needs a list");
-      opt.o_points.clear();
-      for (const auto& o : harness::split_list(v)) {
-        const auto id = parse_o_point(o);
-        if (!id) return usage_error("unknown o-point '" + o + "' (" + kOPointList + ")");
-        opt.o_points.push_back(*id);
-      }
+      if (const auto bad = parse_names(v, parse_o_point, opt.o_points))
+        return usage_error("unknown o-point '" + *bad + "' (" + o_point_list() + ")");
     } else if (a == "--backends" || a == "--backend") {
       if (!value(v)) return usage_error("--backends needs a list");
       opt.backends = harness::split_list(v);
@@ -176,7 +181,7 @@ int worker_cmd(int argc, char** argv) {
       req.variant.construction = *c;
     } else if (a == "--o-point") {
       const auto o = parse_o_point(v);
-      if (!o) return usage_error("worker: unknown o-point '" + v + "' (" + kOPointList + ")");
+      if (!o) return usage_error("worker: unknown o-point '" + v + "' (" + o_point_list() + ")");
       req.variant.o_point = *o;
     } else if (a == "--backend") {
       req.variant.backend = v;

@@ -128,7 +128,7 @@ int run_mesh(int argc, char** argv) {
   const auto cons = parse_construction(construction);
   if (!cons) return usage_error("unknown construction '" + construction + "' (auto, " + construction_list() + ")");
   const auto op = parse_o_point(o_point);
-  if (!op) return usage_error("unknown --o-point '" + o_point + "' (midpoint, p0, below-w, below-half-w)");
+  if (!op) return usage_error("unknown --o-point '" + o_point + "' (" + o_point_list() + ")");
   opt.construction = *cons;
   opt.o_point = *op;
   const Variant variant{*cons, backend, mu_text, *op};

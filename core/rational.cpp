@@ -157,4 +157,10 @@ Rational simplest_between(const Rational& lo, const Rational& hi) {
   }
   return Rational(fl) + 1 / simplest_between(Rational(1 / b), Rational(1 / a));
 }
+Rational binomial(int n, int k) {
+  mpz_class r;
+  mpz_bin_uiui(r.get_mpz_t(), static_cast<unsigned long>(n), static_cast<unsigned long>(k));
+  return Rational(r);
+}
+
 }  // namespace bguard

@@ -58,4 +58,7 @@ namespace bguard {
 /// strictly between lo and hi (Stern-Brocot / continued fractions).
 /// Precondition: lo < hi.
 Rational simplest_between(const Rational& lo, const Rational& hi);
+
+/// The binomial coefficient C(n, k), 0 <= k <= n.
+Rational binomial(int n, int k);
 }  // namespace bguard

@@ -47,10 +47,6 @@ std::pair<HomogeneousCurve, HomogeneousCurve> bisect(const HomogeneousCurve& h) 
   return {HomogeneousCurve{std::move(l), from_poly(lw)}, HomogeneousCurve{std::move(r), from_poly(rw)}};
 }
 
-bool has_constant_weights(const HomogeneousCurve& h) {
-  return std::all_of(h.w.begin(), h.w.end(), [&](const Rational& x) { return x == h.w.front(); });
-}
-
 RationalPoly<Rational> unit_end_weight_form(const HomogeneousCurve& h) {
   const std::size_t n = h.degree();
   const Rational& a = h.w.back();   // f(0) = W(1)
@@ -85,12 +81,19 @@ RationalPoly<Rational> unit_end_weight_form(const HomogeneousCurve& h) {
   return out;
 }
 
-RationalPoly<Rational> euclidean(const HomogeneousCurve& h) {
-  RationalPoly<Rational> out;
-  out.w = h.w;
-  out.p.reserve(h.xy.size());
-  for (std::size_t i = 0; i < h.xy.size(); ++i) out.p.push_back({h.xy[i].x / h.w[i], h.xy[i].y / h.w[i]});
-  return out;
+Poly<Rational> euclidean_points(const HomogeneousCurve& h) {
+  Poly<Rational> p;
+  p.reserve(h.xy.size());
+  for (std::size_t i = 0; i < h.xy.size(); ++i) p.push_back({h.xy[i].x / h.w[i], h.xy[i].y / h.w[i]});
+  return p;
+}
+
+RationalPoly<Rational> euclidean(const HomogeneousCurve& h) { return {euclidean_points(h), h.w}; }
+
+HomogeneousCurve reversed(HomogeneousCurve h) {
+  std::reverse(h.xy.begin(), h.xy.end());
+  std::reverse(h.w.begin(), h.w.end());
+  return h;
 }
 
 }  // namespace bguard

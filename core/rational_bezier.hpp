@@ -60,14 +60,17 @@ HomogeneousCurve restrict_to(const HomogeneousCurve& h, const Rational& t0, cons
 /// Bisection at t = 1/2 in homogeneous form (left, right).
 std::pair<HomogeneousCurve, HomogeneousCurve> bisect(const HomogeneousCurve& h);
 
-/// True iff all weights are equal (the curve is polynomial).
-bool has_constant_weights(const HomogeneousCurve& h);
-
 /// The unit-end-weight form (header comment): degree n + 1, w_0 = w_{n+1} = 1,
 /// same parametrised curve. Precondition: positive weights.
 RationalPoly<Rational> unit_end_weight_form(const HomogeneousCurve& h);
 
-/// The Euclidean form p_i = xy_i / w_i with the weights as they are.
+/// The Euclidean control points p_i = xy_i / w_i (weights non-zero).
+Poly<Rational> euclidean_points(const HomogeneousCurve& h);
+
+/// The Euclidean form: euclidean_points() with the weights as they are.
 RationalPoly<Rational> euclidean(const HomogeneousCurve& h);
+
+/// The same curve traversed backwards.
+HomogeneousCurve reversed(HomogeneousCurve h);
 
 }  // namespace bguard

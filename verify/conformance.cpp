@@ -18,12 +18,6 @@ std::string q(const Rational& x) {
   return s.size() > 40 ? s.substr(0, 37) + "..." : s;
 }
 
-Rational binom(int n, int k) {
-  mpz_class r;
-  mpz_bin_uiui(r.get_mpz_t(), n, k);
-  return Rational(r);
-}
-
 Vec2<Rational> point(const HomogeneousCurve& h, std::size_t i) { return {h.xy[i].x / h.w[i], h.xy[i].y / h.w[i]}; }
 
 std::string pt(const Vec2<Rational>& p) {
@@ -78,8 +72,8 @@ std::string common_factor_mismatch(const HomogeneousCurve& E, const HomogeneousC
   if (point(E, std::size_t(m)) != point(C, std::size_t(k)))
     return "end point " + pt(point(E, std::size_t(m))) + " is not the curve's " + pt(point(C, std::size_t(k)));
   std::vector<Rational> bm(m + 1), bk(k + 1);
-  for (int i = 0; i <= m; ++i) bm[i] = binom(m, i);
-  for (int j = 0; j <= k; ++j) bk[j] = binom(k, j);
+  for (int i = 0; i <= m; ++i) bm[i] = binomial(m, i);
+  for (int j = 0; j <= k; ++j) bk[j] = binomial(k, j);
   for (int r = 0; r <= m + k; ++r) {
     Rational hx, hy;  // times C(m+k, r): the Bernstein coefficient r of the product, up to that positive factor
     for (int i = std::max(0, r - k); i <= std::min(m, r); ++i) {
@@ -88,7 +82,7 @@ std::string common_factor_mismatch(const HomogeneousCurve& E, const HomogeneousC
       hx += c * (E.xy[i].x * C.w[j] - C.xy[j].x * E.w[i]);
       hy += c * (E.xy[i].y * C.w[j] - C.xy[j].y * E.w[i]);
     }
-    const Rational br = binom(m + k, r);
+    const Rational br = binomial(m + k, r);
     if (sgn(hx) != 0 || sgn(hy) != 0)
       return std::string(sgn(hx) != 0 ? "E_x C_w - C_x E_w" : "E_y C_w - C_y E_w") + " has Bernstein coefficient " +
              std::to_string(r) + " (degree " + std::to_string(m + k) + ") = " + q((sgn(hx) != 0 ? hx : hy) / br) +

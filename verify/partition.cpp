@@ -13,18 +13,21 @@ namespace bguard::verify {
 
 namespace {
 
-Rational binom(int n, int k) {
-  mpz_class r;
-  mpz_bin_uiui(r.get_mpz_t(), n, k);
-  return Rational(r);
-}
 
 /// Winding number contribution bookkeeping for a closed chain of Bézier pieces
 /// around q: each piece is bisected until the bounding box of its control
 /// points excludes q; then the piece and its chord are homotopic in the plane
 /// minus q (both lie in that convex box), so the chord replaces it. Returns
 /// false when `depth_budget` is exhausted (q on or extremely near the chain).
-bool add_chords(const Poly<Rational>& c, const Vec2<Rational>& q, int depth, std::vector<Vec2<Rational>>& chain) {
+/// A rational piece with positive weights (homogeneous form) lies in the
+/// convex hull of its Euclidean control points too, and rational de Casteljau
+/// (RBG eqs. 2-3) keeps its weights positive, so the same argument holds.
+const Poly<Rational>& control_points(const Poly<Rational>& c) { return c; }
+Poly<Rational> control_points(const HomogeneousCurve& h) { return euclidean_points(h); }
+
+template <class Curve>
+bool add_chords(const Curve& piece, const Vec2<Rational>& q, int depth, std::vector<Vec2<Rational>>& chain) {
+  const auto& c = control_points(piece);
   Rational xmin = c[0].x, xmax = c[0].x, ymin = c[0].y, ymax = c[0].y;
   for (const auto& p : c) {
     xmin = std::min(xmin, p.x); xmax = std::max(xmax, p.x);
@@ -35,7 +38,7 @@ bool add_chords(const Poly<Rational>& c, const Vec2<Rational>& q, int depth, std
     return true;
   }
   if (depth == 0) return false;
-  auto [l, r] = bisect(c);
+  auto [l, r] = bisect(piece);
   return add_chords(l, q, depth - 1, chain) && add_chords(r, q, depth - 1, chain);
 }
 
@@ -55,14 +58,6 @@ int polygon_winding(const std::vector<Vec2<Rational>>& poly, const Vec2<Rational
   return wn;
 }
 
-/// Euclidean control points of a homogeneous curve (weights non-zero).
-Poly<Rational> points_of(const HomogeneousCurve& h) {
-  Poly<Rational> p;
-  p.reserve(h.xy.size());
-  for (std::size_t i = 0; i < h.xy.size(); ++i) p.push_back({h.xy[i].x / h.w[i], h.xy[i].y / h.w[i]});
-  return p;
-}
-
 bool positive_weights(const std::vector<Rational>& w) {
   return std::all_of(w.begin(), w.end(), [](const Rational& x) { return sgn(x) > 0; });
 }
@@ -76,31 +71,6 @@ bool geometric_weights(const std::vector<Rational>& w) {
   return true;
 }
 
-HomogeneousCurve reversed(HomogeneousCurve h) {
-  std::reverse(h.xy.begin(), h.xy.end());
-  std::reverse(h.w.begin(), h.w.end());
-  return h;
-}
-
-/// add_chords for a rational piece with positive weights (homogeneous form):
-/// the piece lies in the convex hull of its Euclidean control points, so the
-/// same bounding-box argument holds; subdivision is rational de Casteljau on
-/// the homogeneous points (RBG eqs. 2-3), which keeps the weights positive.
-bool add_chords(const HomogeneousCurve& h, const Vec2<Rational>& q, int depth, std::vector<Vec2<Rational>>& chain) {
-  const Poly<Rational> c = points_of(h);
-  Rational xmin = c[0].x, xmax = c[0].x, ymin = c[0].y, ymax = c[0].y;
-  for (const auto& p : c) {
-    xmin = std::min(xmin, p.x); xmax = std::max(xmax, p.x);
-    ymin = std::min(ymin, p.y); ymax = std::max(ymax, p.y);
-  }
-  if (q.x < xmin || q.x > xmax || q.y < ymin || q.y > ymax) {
-    chain.push_back(c.back());
-    return true;
-  }
-  if (depth == 0) return false;
-  auto [l, r] = bisect(h);
-  return add_chords(l, q, depth - 1, chain) && add_chords(r, q, depth - 1, chain);
-}
 
 /// One rational piece of a boundary loop in the area enclosure below.
 struct AreaPiece {
@@ -121,7 +91,7 @@ struct AreaPiece {
 /// a rational bound that shrinks like h^3 under subdivision.
 AreaPiece area_piece(HomogeneousCurve h) {
   AreaPiece a;
-  const Poly<Rational> p = points_of(h);
+  const Poly<Rational> p = euclidean_points(h);
   const Vec2<Rational>& p0 = p.front();
   const Vec2<Rational>& pn = p.back();
   a.chord = (p0.x + pn.x) * (pn.y - p0.y) / 2;
@@ -189,8 +159,8 @@ Rational integral_x_dy(const std::vector<Vec2<Rational>>& c) {
     if (sgn(dy) == 0) continue;
     Rational inner;
     for (int i = 0; i <= n; ++i)
-      if (sgn(c[i].x) != 0) inner += c[i].x * binom(n, i) / binom(2 * n - 1, i + j);
-    s += inner * binom(n - 1, j) * dy;
+      if (sgn(c[i].x) != 0) inner += c[i].x * binomial(n, i) / binomial(2 * n - 1, i + j);
+    s += inner * binomial(n - 1, j) * dy;
   }
   return s / 2;
 }
@@ -406,7 +376,7 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
           }
           HomogeneousCurve h = restrict_to(homogeneous(ic), ic.t_start, ic.t_end);
           if (!positive_weights(h.w)) weights_ok = false;
-          else if (geometric_weights(h.w)) exact_part[ld.first] += ld.second * integral_x_dy(points_of(h));
+          else if (geometric_weights(h.w)) exact_part[ld.first] += ld.second * integral_x_dy(euclidean_points(h));
           else pieces[ld.first].push_back(ld.second > 0 ? std::move(h) : reversed(std::move(h)));
         }
       } else {
@@ -434,7 +404,7 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
       bool decided = weights_ok;
       for (std::size_t a = 0; a < loops.size() && decided && loops.size() > 1; ++a) {
         const Half& h = boundary[loops[a][0]];
-        const Vec2<Rational> q = rational ? points_of(bisect(edge_homogeneous(std::size_t(h.t), h.e)).first).back()
+        const Vec2<Rational> q = rational ? euclidean_points(bisect(edge_homogeneous(std::size_t(h.t), h.e)).first).back()
                                           : evaluate(edge_poly(std::size_t(h.t), h.e), Rational(1, 2));
         for (std::size_t b = 0; b < loops.size() && decided; ++b) {
           if (a == b) continue;

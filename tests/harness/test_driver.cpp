@@ -98,11 +98,14 @@ TEST_F(BenchCli, OneVerifiedRowPerRunWithContextHeader) {
     EXPECT_EQ(hw["count"], r["counts"]["curved_elements"]) << k;
     EXPECT_GT(hw["mean"].get<double>(), 0.0) << k;
     EXPECT_GE(hw["max"].get<double>(), hw["mean"].get<double>()) << k;
-    if (r.contains("mesh_file"))
+    if (r.contains("mesh_file")) {
       EXPECT_NE(r["mesh_file"].get<std::string>().find(".auto." + backend + ".mu"), std::string::npos) << k;
+    }
     EXPECT_TRUE(r["counts"].contains("bisections_step1") && r["counts"].contains("curved_elements"));
     EXPECT_TRUE(r["verify"].contains("min_det_lower_bound") && r["verify"].contains("degenerate_in_double"));
-    if (r["backend"] == "exact") EXPECT_EQ(r["verify"]["verdict"], "certified") << k;
+    if (r["backend"] == "exact") {
+      EXPECT_EQ(r["verify"]["verdict"], "certified") << k;
+    }
     if (r["backend"] == "float") {
       // Float meshes are held to rounded conformance; the two fixtures whose
       // rounding is exact conform exactly too (tests/fixtures/expected.json).
@@ -227,34 +230,37 @@ TEST_F(BenchCli, ThreeShardsMergedEqualOneUnshardedRun) {
   EXPECT_EQ(json::parse(in)["merged_from"].size(), 3u);
   // Saved meshes travel with the merge.
   for (const auto& [k, r] : normalized(root / "merged"))
-    if (r.contains("mesh_file")) EXPECT_TRUE(fs::exists(root / "merged" / r["mesh_file"].get<std::string>())) << k;
+    if (r.contains("mesh_file")) {
+      EXPECT_TRUE(fs::exists(root / "merged" / r["mesh_file"].get<std::string>())) << k;
+    }
 }
 
 TEST_F(BenchCli, TwoConstructionsGiveTwoRowsAndResumeSkipsBoth) {
   const fs::path ds = root / "two";
   fs::create_directories(ds);
-  fs::copy_file(dataset / "fig3_cubic.json", ds / "fig3_cubic.json");
+  fs::copy_file(dataset / "authors_blob.json", ds / "authors_blob.json");
   const fs::path out = root / "two_out";
   const std::string args = "bench run --datasets " + ds.string() + " --out " + out.string() +
-                           " --constructions bg,rbg --backends exact --mu 1e-2 --jobs 2 --timeout 5 --no-progress";
+                           " --constructions bg,rbg --backends exact --mu 1e-2 --jobs 2 --timeout 60 --no-progress";
   const CliRun r = bguard(args);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rows = normalized(out);
   ASSERT_EQ(rows.size(), 2u);
-  ASSERT_TRUE(rows.count("two/fig3_cubic|bg/exact|1e-2"));
-  ASSERT_TRUE(rows.count("two/fig3_cubic|rbg/exact|1e-2"));
-  const json& bg = rows.at("two/fig3_cubic|bg/exact|1e-2");
-  const json& rbg = rows.at("two/fig3_cubic|rbg/exact|1e-2");
+  ASSERT_TRUE(rows.count("two/authors_blob|bg/exact|1e-2"));
+  ASSERT_TRUE(rows.count("two/authors_blob|rbg/exact|1e-2"));
+  const json& bg = rows.at("two/authors_blob|bg/exact|1e-2");
+  const json& rbg = rows.at("two/authors_blob|rbg/exact|1e-2");
   EXPECT_EQ(bg["construction"], "bg");
   EXPECT_EQ(bg["construction_used"], "bg");
   EXPECT_EQ(bg["outcome"], "success");
   EXPECT_EQ(rbg["construction"], "rbg");
   EXPECT_EQ(rbg["variant"], "rbg/exact");
   EXPECT_EQ(rbg["o_point"], "midpoint");
-  // Whatever the rbg construction does with a polynomial curve (the short
-  // timeout keeps a hanging construction from slowing the suite: a timeout
-  // row is a row too), the row says which construction was asked for.
-  if (rbg["outcome"] == "success") EXPECT_EQ(rbg["construction_used"], "rbg");
+  // rbg meshes polynomial curves too (unit weights), certified.
+  EXPECT_EQ(rbg["outcome"], "success");
+  EXPECT_EQ(rbg["construction_used"], "rbg");
+  EXPECT_EQ(rbg["verify"]["verdict"], "certified");
+  EXPECT_EQ(bg["verify"]["verdict"], "certified");
   const CliRun again = bguard(args);
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_EQ(normalized(out), rows);
