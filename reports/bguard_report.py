@@ -3,9 +3,18 @@ results directories written by `bguard bench run`, as Markdown plus one
 self-contained HTML page, each table beside the published numbers.
 
     python3 reports/bguard_report.py RESULTS_DIR... --out REPORT_DIR [--kernels K.json...]
+                                     [--rbg-figures FIG_RESULTS_DIR]... [--bguard BIN|none]
     python3 reports/bguard_report.py --compare BASE_DIR NEW_DIR --out REPORT_DIR [--fail-on-regression]
 
 (`bguard report ...` runs this script.) Prints the path of the HTML page.
+
+The "RBG figures" section (RBG Figs. 7, 8, 10; reports/rbg_figures.py) is drawn
+from the results directories given with --rbg-figures (scripts/main_job.sh
+writes them with its own bench runs of the `bguard gen rbg-figures` datasets),
+else from RESULTS_DIR... when they hold runs of rbg-fig7, rbg-fig8 or rbg-fig10;
+without either there is no such section. --bguard names the binary whose
+`bguard verify --report` gives the per-element MIPS distortion (default:
+$BGUARD_BIN, build/bin/bguard, bguard on PATH; `none`: computed in Python).
 Exit codes: 0 ok, 1 regressions found with --fail-on-regression, 2 usage.
 """
 import argparse
@@ -25,6 +34,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare as cmp  # noqa: E402
 import paper  # noqa: E402
 import plot_mesh  # noqa: E402
+import rbg_figures  # noqa: E402
 import tables  # noqa: E402
 from render import Doc  # noqa: E402
 from results_io import load, load_kernels, paper_dataset, run_wall_seconds  # noqa: E402
@@ -138,8 +148,13 @@ def kernels_section(doc, paths):
               index=False)
 
 
-def report(dirs, out, kernels, title, mesh_limit):
+def report(dirs, out, kernels, title, mesh_limit, figure_dirs=None, bguard=None):
     df, contexts = load(dirs)
+    if figure_dirs:
+        fig_df, fig_contexts = load(figure_dirs)
+        fig_source = ", ".join(figure_dirs)
+    else:
+        fig_df, fig_contexts, fig_source = df, [], ", ".join(dirs)
     if not kernels:
         kernels = [p for d in dirs for p in sorted(glob.glob(os.path.join(d, "kernels*.json")))]
     doc = Doc(title)
@@ -148,7 +163,7 @@ def report(dirs, out, kernels, title, mesh_limit):
           f"variants: {', '.join(tables._variants(df)) or 'none'}; "
           f"mu: {', '.join(sorted(set(df.mu.dropna()), key=tables.mu_sort_key)) or 'none'}.")
     doc.h(1, "Run context")
-    context_block(doc, contexts)
+    context_block(doc, contexts + fig_contexts)
     doc.h(1, "Summary")
     doc.table(tables.summary(df), "Outcome and exact certification (verify/) per variant; 'certified (rounded)': "
                                   "a float mesh certified with rounded conformance (its curve edges are the nearest "
@@ -205,6 +220,11 @@ def report(dirs, out, kernels, title, mesh_limit):
              "ABCD sets with random weights in (0.1, 10) (rational) on a commodity laptop: variants on the "
              "polynomial sets are for orientation only. Speed-up = paper seconds / our seconds.")
     doc.table(tables.rbg_timing(df), "mean seconds per instance", index=False)
+    if figure_dirs or rbg_figures.has_figures(fig_df):
+        try:
+            rbg_figures.section(doc, fig_df, bguard, fig_source)
+        except Exception as e:  # noqa: BLE001 -- the rest of the report still stands; say what broke
+            doc.note(f"The RBG figures section could not be drawn: {type(e).__name__}: {e}")
     doc.h(1, "Sample meshes")
     sample_meshes(doc, df, mesh_limit)
     kernels_section(doc, kernels)
@@ -240,8 +260,13 @@ def main(argv=None):
     ap.add_argument("--title", default="bguard report")
     ap.add_argument("--meshes", type=int, default=8, help="at most this many sample mesh pictures")
     ap.add_argument("--fail-on-regression", action="store_true")
+    ap.add_argument("--rbg-figures", action="append", default=[], metavar="DIR",
+                    help="results directory of bench runs on the rbg-figures datasets, for the RBG figures section "
+                         "(repeatable)")
+    ap.add_argument("--bguard", default=None, help="bguard binary for per-element MIPS (bguard verify --report); "
+                                                   "'none': compute it in Python")
     a = ap.parse_args(argv)
-    for d in (a.compare or []) + a.results:
+    for d in (a.compare or []) + a.results + a.rbg_figures:
         if not os.path.isdir(d):
             print(f"bguard report: {d} is not a directory", file=sys.stderr)
             return 2
@@ -253,7 +278,11 @@ def main(argv=None):
     if not a.results:
         print("bguard report: no results directories (or --compare BASE NEW)", file=sys.stderr)
         return 2
-    md, html = report(a.results, a.out, a.kernels, a.title, a.meshes)
+    bguard = rbg_figures.find_bguard(a.bguard)
+    if a.bguard and a.bguard != "none" and bguard is None:
+        print(f"bguard report: --bguard {a.bguard} is not executable; per-element MIPS computed in Python",
+              file=sys.stderr)
+    md, html = report(a.results, a.out, a.kernels, a.title, a.meshes, a.rbg_figures, bguard)
     print(f"bguard report: {os.path.abspath(html)}")
     print(f"bguard report: markdown: {os.path.abspath(md)}")
     return 0

@@ -1,7 +1,12 @@
 """Unit tests of reports/ on small frozen results sets (tests/reports/data):
 empty, all-failed, mixed backends (ABCD names, two mus, a torn last line; v1
-rows, read as bg), a changed copy of mixed for --compare, and constructions
-(v2 rows: rbg vs. the RBG App. A constructions, auto, o = p0, one v1 row)."""
+rows, read as bg), a changed copy of mixed for --compare, constructions
+(v2 rows: rbg vs. the RBG App. A constructions, auto, o = p0, one v1 row), and
+rbg_figures (bench rows and saved meshes of the rbg-fig7 grid, rbg-fig8 at two
+mu and rbg-fig10 from a real `bguard bench run`, inputs copied next to them;
+edited: rbg-visibility kept for two cells only, rewritten as a crash and a step
+failure, and one rbg cell's mesh dropped, so that failed, not-run and
+no-mesh cells all occur)."""
 import os
 import re
 import sys
@@ -14,6 +19,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "reports"))
 
 import bguard_report  # noqa: E402
 import compare  # noqa: E402
+import rbg_figures  # noqa: E402
 import tables  # noqa: E402
 from results_io import load, paper_dataset, run_wall_seconds  # noqa: E402
 
@@ -33,7 +39,7 @@ def test_load_skips_torn_line_and_reads_context():
     assert run_wall_seconds(ctx[0]) == 12.5
 
 
-@pytest.mark.parametrize("name", ["empty", "all_failed", "mixed", "constructions"])
+@pytest.mark.parametrize("name", ["empty", "all_failed", "mixed", "constructions", "rbg_figures"])
 def test_report_writes_markdown_and_self_contained_html(tmp_path, name):
     assert bguard_report.main([d(name), "--out", str(tmp_path)]) == 0
     md = (tmp_path / "report.md").read_text()
@@ -221,3 +227,134 @@ def test_report_has_the_construction_comparison(tmp_path):
     md = (tmp_path / "report.md").read_text()
     assert "Claim of RBG App. A (less tall elements and fewer bisections than rbg): supported by the data" in md
     assert "rbg-visibility/exact" in md and "speed-up paper / ours" in md
+
+
+# --- RBG figures section (reports/rbg_figures.py) ------------------------------
+
+_FIGURES = {}
+
+
+def _figure_cells():
+    """The section's cells on the rbg_figures data (drawn once per session; MIPS in Python)."""
+    if not _FIGURES:
+        from render import Doc
+        df, _ = load([d("rbg_figures")])
+        _FIGURES.update(rbg_figures.section(Doc("t"), df, bguard=None))
+    return _FIGURES
+
+
+def _by(cells, construction):
+    return [c for c in cells if c["what"]["construction"] == construction]
+
+
+def test_rbg_figures_fig7_grid_has_every_cell():
+    cells = _figure_cells()["fig7"]
+    assert len(cells) == 3 * 5 * 4  # constructions x weight vectors x points o
+    rbg = _by(cells, "rbg")
+    assert [c["what"]["weights"] for c in rbg[::4]] == rbg_figures.FIG7_WEIGHTS
+    assert [c["what"]["o_point"] for c in rbg[:4]] == ["p0", "below-w", "below-half-w", "midpoint"]
+    assert sum(c["status"] == "drawn" for c in rbg) == 19
+    nomesh = [c for c in rbg if c["status"] == "no mesh"]
+    assert len(nomesh) == 1 and nomesh[0]["what"]["o_point"] == "below-half-w"
+    assert nomesh[0]["what"]["weights"] == (1, 1, 0.5, 1) and "mesh not saved" in nomesh[0]["text"]
+    # The (1,2,2,1) curve with o = p0 is bisected once: two pieces, four curved elements.
+    r = [c for c in rbg if c["what"]["weights"] == (1, 2, 2, 1) and c["what"]["o_point"] == "p0"][0]["row"]
+    assert (r.curved_elements, r.bisections_step1) == (4, 1)
+    for c in rbg:
+        if c["status"] == "drawn":
+            assert c["mips_source"] == "python" and len(c["mips"]) == len(c["mesh"]["triangles"])
+            assert all(x >= 2.0 - 1e-9 for x in c["mips"])
+
+
+def test_rbg_figures_failed_cells_say_why():
+    cells = _figure_cells()["fig7"]
+    cp = _by(cells, "rbg-conepair")
+    assert all(c["status"] == "failed" for c in cp)
+    assert all(c["text"] == "failed (input): construction rbg-conepair (RBG App. A) is not implemented in this "
+                            "version; rbg and bg are" for c in cp)
+    vis = _by(cells, "rbg-visibility")
+    assert sum(c["status"] == "not run" for c in vis) == 18
+    texts = sorted(c["text"] for c in vis if c["status"] == "failed")
+    assert texts == ["failed (crash): worker killed by signal 11 (SIGSEGV)",
+                     "failed (step, step4_curved_elements): visibility region of piece 0 is empty"]
+
+
+def test_rbg_figures_failed_cell_is_drawn_as_text():
+    import matplotlib.pyplot as plt
+    cell = [c for c in _figure_cells()["fig7"] if c["what"]["construction"] == "rbg-conepair"][0]
+    fig, ax = plt.subplots()
+    assert rbg_figures._draw(ax, cell, rbg_figures._norm([3.0]), rbg_figures._cmap(), curved_only=True) is None
+    shown = [" ".join(t.get_text().split()) for t in ax.texts]
+    assert any(s.startswith("failed (input): construction rbg-") and "is not implemented" in s for s in shown)
+    from matplotlib.collections import PolyCollection
+    assert not any(isinstance(c, PolyCollection) for c in ax.collections)  # no element drawn, only the curve
+    plt.close(fig)
+
+
+def test_rbg_figures_fig8_and_fig10():
+    out = _figure_cells()
+    f8 = out["fig8"]
+    assert [c["what"]["mu"] for c in f8] == ["1e-2", "1e-1"] and all(c["status"] == "drawn" for c in f8)
+    assert [int(c["row"].elements) for c in f8] == [30, 36]
+    assert rbg_figures.fig8_claim(f8).startswith("RBG Sec. 5 on Fig. 8 (a larger mu gives taller elements which "
+                                                 "need more bisections): partly supported")
+    (f10,) = out["fig10"]
+    assert f10["status"] == "drawn" and len(f10["mips"]) == 70
+
+
+def test_rbg_figures_in_the_report(tmp_path):
+    assert bguard_report.main([d("rbg_figures"), "--out", str(tmp_path), "--bguard", "none"]) == 0
+    md = (tmp_path / "report.md").read_text()
+    sec = md[md.index("## RBG figures"):md.index("## Sample meshes")]
+    for name in ("rbg_fig7_rbg", "rbg_fig7_rbg_conepair", "rbg_fig7_rbg_visibility", "rbg_fig8", "rbg_fig10"):
+        assert f"img/{name}.png" in sec and (tmp_path / "img" / f"{name}.png").exists()
+    fig7 = sec[sec.index("*Fig. 7 cells"):sec.index("### Fig. 8")]
+    rows = [line for line in fig7.splitlines() if line.startswith("| rbg")]
+    assert len(rows) == 60
+    assert sum("| failed |" in line for line in rows) == 22 and sum("| not run |" in line for line in rows) == 18
+    assert "failed (input): construction rbg-conepair (RBG App. A) is not implemented" in fig7
+    assert "MIPS per element: 19 meshes computed in Python" in sec
+    assert "pieces per curve: 1, 1, 1, 1, 1, 1, 1" in sec  # Fig. 10, per-curve line
+    assert "0.0085, 0.0173, 0.0849, 0.26, 2.51, 25, 250 (increasing)" in sec
+
+
+def test_rbg_figures_from_a_separate_results_dir(tmp_path):
+    assert bguard_report.main([d("mixed"), "--rbg-figures", d("rbg_figures"), "--out", str(tmp_path),
+                               "--bguard", "none"]) == 0
+    md = (tmp_path / "report.md").read_text()
+    assert "## RBG figures" in md and "rbg_fig7_rbg_conepair.png" in md
+    # Without figure datasets, no such section.
+    assert bguard_report.main([d("mixed"), "--out", str(tmp_path / "plain")]) == 0
+    assert "RBG figures" not in (tmp_path / "plain" / "report.md").read_text()
+
+
+def test_python_mips_formula():
+    s3 = 3 ** 0.5
+    # Affine elements (degree 1): the equilateral triangle is conformal (E = 2); the unit right triangle is not.
+    eq = {"degree": 1, "control_points": [[[0, 0], [1, 0], [0.5, s3 / 2]]]}
+    assert rbg_figures.python_mips(eq) == [pytest.approx(2.0)]
+    right = {"degree": 1, "control_points": [[[0, 0], [1, 0], [0, 1]]]}
+    # J = [[1, -1/sqrt3 + 0], [0, 2/sqrt3]] -> (1 + 1/3 + 4/3) / (2/sqrt3) = (8/3) (sqrt3 / 2)
+    assert rbg_figures.python_mips(right) == [pytest.approx(4 / s3)]
+    # A degree-2 net of the same triangle with unit weights gives the same value; an inverted one +inf.
+    n2 = [[[0, 0], [0.5, 0], [0.25, s3 / 4], [1, 0], [0.75, s3 / 4], [0.5, s3 / 2]]]
+    assert rbg_figures.python_mips({"degree": 2, "control_points": n2, "weights": [[1] * 6]}) == [pytest.approx(2.0)]
+    flipped = {"degree": 1, "control_points": [[[0, 0], [0.5, s3 / 2], [1, 0]]]}
+    assert rbg_figures.python_mips(flipped) == [float("inf")]
+
+
+def test_python_mips_matches_the_verifier():
+    import json
+    bguard = rbg_figures.find_bguard()
+    if not bguard:
+        pytest.skip("no bguard binary (build/bin/bguard, $BGUARD_BIN or PATH)")
+    for m, inp in (("meshes/rbg-fig8/rbg-fig8.rbg.exact.mu1e-1.mesh.json", "inputs/rbg-fig8/rbg-fig8.json"),
+                   ("meshes/rbg-fig7/rbg-fig7_w1221.rbg.exact.o-p0.mu1e-2.mesh.json",
+                    "inputs/rbg-fig7/rbg-fig7_w1221.json")):
+        path = os.path.join(d("rbg_figures"), m)
+        mesh = json.load(open(path))
+        try:
+            ver = rbg_figures.verifier_mips(bguard, path, os.path.join(d("rbg_figures"), inp), mesh)
+        except RuntimeError as e:
+            pytest.skip(f"this bguard writes no per-element quality: {e}")
+        assert rbg_figures.python_mips(mesh) == pytest.approx(ver, rel=1e-6)
