@@ -18,7 +18,9 @@
 //    unit weights, the second row q_i lies in V1_i cap V2_i, rows are parallel
 //    to d and columns parallel to p_0 -> tip (complete_curved_net()).
 //  `rbg` (Sec. 3.3): the tip is the lowest point of the common region R (in n)
-//  plus mu w^2 / w_hat n (raised above the curve's endpoints when d is not
+//  within the slab between the first and last control segments' midpoints
+//  along d (tip_base(): the paper's lowest point of R can be an endpoint,
+//  and then Lemma 7 fails) plus mu w^2 / w_hat n (raised above the curve's endpoints when d is not
 //  parallel to the chord, see place()); the line L (parallel to d) lies strictly between the
 //  higher of the two points where the straight sides enter R and the tip
 //  (the paper takes the entry point itself, on the boundary; strictly above
@@ -165,6 +167,65 @@ inline std::optional<Vec2<Rational>> lowest_point(const std::vector<HalfPlane<Ra
   return best;
 }
 
+/// The lowest point in direction `up` of the intersection of half-planes on
+/// the line through `b` in direction `up` (every cross(u, up) > 0, so the
+/// line enters the region once and stays in it): b + s up with the smallest
+/// s that satisfies every half-plane. Exact (ExactBackend).
+inline std::optional<Vec2<Rational>> lowest_point_on_line(const std::vector<HalfPlane<Rational>>& hs,
+                                                          const Vec2<Rational>& up, const Vec2<Rational>& b) {
+  std::optional<Rational> s;
+  for (const auto& h : hs) {
+    const Rational rate = cross(h.u, up);
+    if (sgn(rate) <= 0) return std::nullopt;  // up not strictly in the recession cone (rounded input only)
+    const Rational sh = -cross(h.u, b - h.a) / rate;
+    if (!s || sh > *s) s = sh;
+  }
+  if (!s) return std::nullopt;
+  return b + *s * up;
+}
+
+/// The base point p of the tip (Sec. 3.3 step 2) for a curve with control
+/// points c (seen from this side) and axis d, normal up: the lowest point of
+/// R in direction `up` among the points whose level along d lies in the
+/// slab [d.(p_0 + p_1)/2, d.(p_{n-1} + p_n)/2] (the midpoints of the first
+/// and last control segments). It is the paper's lowest point of R whenever
+/// that lies in the slab; otherwise the lowest point of R on the nearer
+/// bounding line of the slab (R is convex and the height linear, so some
+/// lowest point of R cap slab lies on that line). Exact (ExactBackend).
+///
+/// Why the slab (RBG Lemma 7): the paper's lowest point p can be the curve's
+/// endpoint itself, and stay there under bisection: for every quadratic
+/// piece turning towards the guarded side the cone at p_0 contains all the
+/// others (R's apex is p_0), and so does a cubic whose first three control
+/// points are collinear (zero curvature at p_0; the piece at that end keeps
+/// it). The tip is then p_0 + mu w^2/w_hat n, at distance O(w^2) from p_0 in
+/// direction ~n, so the inner angle at p_0 stays near the angle of n to the
+/// chord (about 90 degrees) instead of converging to 0: "p converges to the
+/// curve" does not imply Lemma 7's conclusion. The envelope then keeps a
+/// fixed tangent cone at p_0 and step (2) bisects a shared corner forever
+/// (tests/fixtures/fig3_*.json). Straight pieces are the extreme case: R is
+/// a half-plane, every point of its line is lowest, and the apex is p_0. The
+/// slab's bounds are at the fractions 1/(2n) and 1 - 1/(2n) of the chord's
+/// extent along d in the limit (control vectors of a regular piece converge
+/// to (p_n - p_0)/n), and p is within O(w^2) of the chord (R's boundary
+/// directions converge to d at rate O(w), Lemma 7's argument), so both inner
+/// angles are O(w) and Lemma 7 holds; the tip also lies strictly between p_0
+/// and p_n along d, so they are strict vertices of the envelope (the shared
+/// endpoint test of step (2) can certify them).
+inline std::optional<Vec2<Rational>> tip_base(const std::vector<HalfPlane<Rational>>& hs, const Poly<Rational>& c,
+                                              const Vec2<Rational>& d, const Vec2<Rational>& up) {
+  const auto x = lowest_point(hs, up);
+  if (!x) return std::nullopt;
+  const std::size_t n = c.size() - 1;
+  const Rational lo = dot(d, c[0] + c[1]) / 2, hi = dot(d, c[n - 1] + c[n]) / 2, level = dot(d, *x);
+  Rational to;
+  if (level < lo) to = lo;
+  else if (level > hi) to = hi;
+  else return x;
+  // A point on the bounding line d.b = to, then down or up along `up` to R.
+  return lowest_point_on_line(hs, up, *x + ((to - level) / dot(d, d)) * d);
+}
+
 /// The lowest point of R in B's numbers (computed exactly, then rounded).
 template <Backend B>
 std::optional<Vec2<typename B::FT>> lowest_point_of(const std::vector<HalfPlane<typename B::FT>>& hs,
@@ -174,6 +235,23 @@ std::optional<Vec2<typename B::FT>> lowest_point_of(const std::vector<HalfPlane<
   for (const auto& h : hs)
     e.push_back({{B::to_rational(h.u.x), B::to_rational(h.u.y)}, {B::to_rational(h.a.x), B::to_rational(h.a.y)}});
   const auto x = lowest_point(e, {B::to_rational(up.x), B::to_rational(up.y)});
+  if (!x) return std::nullopt;
+  return Vec2<typename B::FT>{B::from_rational(x->x), B::from_rational(x->y)};
+}
+
+/// tip_base() in B's numbers (computed exactly from B's numbers, then rounded).
+template <Backend B>
+std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<typename B::FT>>& hs,
+                                                const Poly<typename B::FT>& c, const Vec2<typename B::FT>& d,
+                                                const Vec2<typename B::FT>& up) {
+  auto q = [](const Vec2<typename B::FT>& v) { return Vec2<Rational>{B::to_rational(v.x), B::to_rational(v.y)}; };
+  std::vector<HalfPlane<Rational>> e;
+  e.reserve(hs.size());
+  for (const auto& h : hs) e.push_back({q(h.u), q(h.a)});
+  Poly<Rational> ce;
+  ce.reserve(c.size());
+  for (const auto& v : c) ce.push_back(q(v));
+  const auto x = tip_base(e, ce, q(d), q(up));
   if (!x) return std::nullopt;
   return Vec2<typename B::FT>{B::from_rational(x->x), B::from_rational(x->y)};
 }
@@ -296,7 +374,8 @@ struct RbgConstruction {
     const V& d = f.axis.d;
     const V& nn = f.axis.n;
     const auto hs = rbg::common_region<B>(f);
-    const auto low = rbg::lowest_point_of<B>(hs, nn);
+    // p of Sec. 3.3 step 2, kept inside the slab of tip_base() so that Lemma 7 holds.
+    const auto low = rbg::tip_base_of<B>(hs, f.p, d, nn);
     if (!low) return std::nullopt;
     const FT w = B::norm(p0 - pn);
     Placement pl;

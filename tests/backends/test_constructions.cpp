@@ -125,9 +125,6 @@ TYPED_TEST(ConstructionTest, PolynomialFixturesAreCertified) {
   for (const auto& fx : expected["fixtures"]) {
     const std::string name = fx["name"].get<std::string>();
     if (fx[B::name]["outcome"] == "failure" || name == "spiral") continue;  // spiral: kept short
-    // Open bug (issue 9 notes): rbg does not finish fig3_cubic (exact) and
-    // exhausts step 2's depth budget on fig3_quadratic; bg meshes both.
-    if (TypeParam::construction == ConstructionId::rbg && name.rfind("fig3_", 0) == 0) continue;
     ++checked;
     SCOPED_TRACE(name);
     const CurveSet set = read_curves(kFixtures + fx["file"].get<std::string>());
@@ -145,9 +142,102 @@ TYPED_TEST(ConstructionTest, PolynomialFixturesAreCertified) {
     EXPECT_EQ(rep.certified(), want) << rep.summary();
     EXPECT_TRUE(rep.check("regularity")->passed() && rep.check("continuity")->passed()) << rep.summary();
   }
-  // Every fixture bg meshes on this backend (9 exact, 6 float), less the two fig3 ones for rbg.
-  const std::size_t all = std::is_same_v<B, ExactBackend> ? 9u : 6u;
-  EXPECT_EQ(checked, TypeParam::construction == ConstructionId::rbg ? all - 2 : all);
+  // Every fixture bg meshes on this backend (9 exact, 6 float), for both constructions.
+  EXPECT_EQ(checked, (std::is_same_v<B, ExactBackend> ? 9u : 6u));
+}
+
+TYPED_TEST(ConstructionTest, Fig3CornersNeedFewStep2Bisections) {
+  // The corners of fig3 where RBG Sec. 3.3's lowest point of the cone
+  // region is the curve's endpoint (construction_rbg.hpp, tip_base()): step
+  // (2) bisected them to the depth budget (quadratic, 2233 bisections) or
+  // for minutes (cubic, exact) while the tip stayed above the endpoint.
+  using B = typename TypeParam::Backend;
+  if (TypeParam::construction != ConstructionId::rbg) GTEST_SKIP() << "the Sec. 3.3 tip (App. A places its own)";
+  for (const auto& [file, bisections, depth] : {std::tuple{"fig3_quadratic.json", 12u, 6}, {"fig3_cubic.json", 1u, 1}}) {
+    SCOPED_TRACE(file);
+    const CurveSet set = read_curves(kFixtures + file);
+    PipelineOptions opt;
+    opt.construction = TypeParam::construction;
+    const auto r = run_pipeline<B>(set, opt);
+    ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
+    EXPECT_EQ(r.stats.count("step2", "bisections"), bisections);
+    EXPECT_EQ(r.stats.max_depth, depth);
+    EXPECT_TRUE(certify(r, set).certified());
+  }
+}
+
+/// The left-guarded piece (closed mode) of a polynomial curve, w_hat its width.
+Piece<ExactBackend> left_piece(Poly<Rational> c) {
+  Piece<ExactBackend> p;
+  p.c = std::move(c);
+  p.guard_right = false;
+  p.w_hat = ExactBackend::norm(p.c.front() - p.c.back());
+  return p;
+}
+
+TEST(RbgTip, EndpointLowestPointStillGivesVanishingInnerAngles) {
+  // RBG Lemma 7 on the two fig3 corners whose region R has its lowest point
+  // at p_0 at every depth: the quadratic ab turning towards its guarded side
+  // (the cone at p_0 contains the other) and the cubic ca with p_0, p_1, p_2
+  // collinear (zero curvature at p_0). The tip must still leave p_0 along
+  // the chord: tan of the inner angle at p_0, exactly, shrinks by at least a
+  // quarter per bisection towards p_0 (it is O(w)). With the tip above p_0
+  // the angle stayed just above 90 degrees at every depth (the tip slightly
+  // behind p_0 along d: tan -4.25 at depth 0, -4.7e7 at depth 10).
+  using B = ExactBackend;
+  using Q = Rational;
+  ConstructionContext<B> ctx;
+  ctx.mu = Q(1, 100);
+  const Poly<Q> quadratic{{0, 0}, {Q(18, 5), Q(-3, 10)}, {4, 0}};
+  const Poly<Q> cubic{{2, 3}, {Q(3, 2), Q(5, 2)}, {Q(1, 2), Q(3, 2)}, {0, 0}};
+  for (const Poly<Q>& c : {quadratic, cubic}) {
+    SCOPED_TRACE(c.size() - 1);
+    Piece<B> p = left_piece(c);
+    std::optional<Q> last;
+    for (int k = 0; k <= 10; ++k) {
+      const auto f = RbgConstruction<B>::frame(p, 0, ctx);
+      ASSERT_TRUE(f);
+      // The paper's lowest point of R is p_0 itself (the cause).
+      const auto low = rbg::lowest_point(rbg::common_region<B>(*f), f->axis.n);
+      ASSERT_TRUE(low);
+      EXPECT_EQ(*low, p.c.front());
+      ASSERT_TRUE(RbgConstruction<B>::make_guarded(p, ctx));
+      const Vec2<Q> chord = p.c.back() - p.c.front(), t = p.tip[0] - p.c.front();
+      // Strictly between p_0 and p_n along d: both are strict envelope vertices.
+      EXPECT_GT(dot(f->axis.d, t), 0);
+      EXPECT_LT(dot(f->axis.d, t), dot(f->axis.d, chord));
+      EXPECT_GE(p.envelope.end0, 0);
+      EXPECT_GE(p.envelope.end1, 0);
+      const Q tan = cross(chord, t) / dot(chord, t);
+      EXPECT_GT(tan, 0);
+      if (last) {
+        EXPECT_LE(tan, *last * Q(3, 4)) << "depth " << k;
+      }
+      last = tan;
+      p = bisect_piece(p).first;
+    }
+  }
+}
+
+TEST(RbgTip, StraightPieceTipIsAboveTheChordMidpoint) {
+  // A straight piece: R is the half-plane above the line, every point of it
+  // is lowest and the lowest point found is the apex p_0 (an inner angle of
+  // 90 degrees under any bisection); the slab of tip_base() is the line
+  // through the chord midpoint, as BG's guard of a straight curve.
+  using B = ExactBackend;
+  using Q = Rational;
+  ConstructionContext<B> ctx;
+  ctx.mu = Q(1, 100);
+  const Piece<B> p = left_piece({{0, 0}, {2, 0}});
+  const auto f = RbgConstruction<B>::frame(p, 0, ctx);
+  ASSERT_TRUE(f);
+  const auto hs = rbg::common_region<B>(*f);
+  EXPECT_EQ(rbg::lowest_point(hs, f->axis.n), (Vec2<Q>{0, 0}));
+  EXPECT_EQ(rbg::tip_base(hs, f->p, f->axis.d, f->axis.n), (Vec2<Q>{1, 0}));
+  const auto pl = RbgConstruction<B>::place(*f, p, ctx);
+  ASSERT_TRUE(pl);
+  // d = (1, 0) (unit in the 1-norm), n = (0, 1): tip = (1, mu w^2 / w_hat) = (1, 2/100).
+  EXPECT_EQ(pl->tip, (Vec2<Q>{1, Q(1, 50)}));
 }
 
 TYPED_TEST(ConstructionTest, SelfCheckHoldsOnEveryExactNet) {
