@@ -20,6 +20,7 @@
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 #include <string>
 
 #include "backends/piece.hpp"
@@ -31,6 +32,10 @@ template <class B>
 struct ConstructionContext {
   typename B::FT mu{};
   OPoint o_point = OPoint::midpoint;
+  /// Where a construction counts placements that used a simpler valid one
+  /// (RBG App. A -> Sec. 3.3, rbg_appendix_placement.hpp); null: not counted
+  /// (step 4 rebuilds the placements steps 1-2 counted).
+  std::size_t* sec33_placements = nullptr;
 };
 
 template <class C, class B>

@@ -1,5 +1,6 @@
 // The RBG construction `rbg`: Rational Bézier Guarding, RBG 2022 Sec. 3.2-3.3.
-// (The App. A placements, rbg-conepair and rbg-visibility, are not built yet.)
+// The App. A placements (rbg-conepair, rbg-visibility) are RbgConstruction<B, id>
+// with rbg_appendix_placement.hpp choosing the tip and the second row.
 //
 // A piece is seen from one side as a rational curve (p_i, w_i), i = 0..n, in
 // its unit-end-weight form (w_0 = w_n = 1, core/rational_bezier.hpp); the
@@ -45,6 +46,7 @@
 #include "backends/curved_element.hpp"
 #include "backends/exact_backend.hpp"
 #include "backends/net_sectors.hpp"
+#include "backends/rbg_appendix_placement.hpp"
 
 namespace bguard {
 
@@ -339,12 +341,13 @@ Envelope<typename B::FT> hull_envelope(std::vector<Vec2<typename B::FT>> pts, co
 }  // namespace rbg
 
 /// The `rbg` construction (Sec. 3.3): the second row in the common
-/// intersection of all cones. (The App. A placements are not built yet.)
-template <Backend B>
+/// intersection of all cones; with Id = rbg_conepair / rbg_visibility, RBG
+/// App. A's placements (rbg_appendix_placement.hpp) instead.
+template <Backend B, ConstructionId Id = ConstructionId::rbg>
 struct RbgConstruction {
   using FT = typename B::FT;
   using V = Vec2<FT>;
-  static constexpr ConstructionId id = ConstructionId::rbg;
+  static constexpr ConstructionId id = Id;
   using Context = ConstructionContext<B>;
 
   /// The piece as seen from `side` (0 left, 1 right: reversed).
@@ -365,9 +368,29 @@ struct RbgConstruction {
   struct Placement {
     V tip;
     std::vector<V> q;
+    std::optional<V> rows;  ///< the rows' direction when not the axis d (App. A's chord frame)
   };
 
+  /// rbg: Sec. 3.3. App. A: the lower of App. A's best candidate
+  /// (rbg_appendix_placement.hpp) and Sec. 3.3's placement, which lies in
+  /// the common intersection of all cones and so is an admissible App. A
+  /// placement too (App. A seeks the minimum-height element; its candidate
+  /// levels can miss Sec. 3.3's, e.g. on a symmetric arch, or be empty).
   static std::optional<Placement> place(const rbg::SideFrame<B>& f, const Piece<B>& p, const Context& ctx) {
+    auto sec33 = place_sec33(f, p, ctx);
+    if constexpr (Id != ConstructionId::rbg) {
+      const FT w0 = B::norm(f.p.front() - f.p.back());
+      if (auto row = rbg::place_appendix<B>(f, FT(ctx.mu * (w0 * w0 / p.w_hat)), Id == ConstructionId::rbg_visibility)) {
+        const V& n = f.axis.n;
+        if (!sec33 || B::compare(dot(n, row->tip), dot(n, sec33->tip)) < 0)
+          return Placement{row->tip, std::move(row->q), row->d};
+      }
+      if (sec33 && f.p.size() > 2 && ctx.sec33_placements) ++*ctx.sec33_placements;
+    }
+    return sec33;
+  }
+
+  static std::optional<Placement> place_sec33(const rbg::SideFrame<B>& f, const Piece<B>& p, const Context& ctx) {
     const int n = int(f.p.size()) - 1;
     const V& p0 = f.p.front();
     const V& pn = f.p.back();
@@ -448,7 +471,7 @@ struct RbgConstruction {
     if (!pl) return "has a degenerate construction (the region of the second row is empty or the tip not above it: "
                     "possible only through rounding)";
     const int n = int(f->p.size()) - 1;
-    if (!complete_curved_net<B>(f->p, pl->tip, f->axis.d, pl->q, net))
+    if (!complete_curved_net<B>(f->p, pl->tip, pl->rows ? *pl->rows : f->axis.d, pl->q, net))
       return "has a degenerate construction (parallel lines: possible only through rounding)";
     // Theorem 1 conditions 1 and 2: row 0 carries the curve's weights, every other weight is 1.
     const std::size_t m = triangle_point_count(n);

@@ -197,6 +197,7 @@ class Mesher {
       root.guard_left = sides_.sides[k].left;
       root.guard_right = sides_.sides[k].right;
       const std::size_t first = pieces_.size();
+      count_fallbacks();
       if (std::string err = bisect_until_guardable<B, C>(root, ctx_, opt_, pieces_, stage_->count("bisections"));
           !err.empty())
         return fail(Step::bisect_until_guardable, curve_label(set_, k) + ": " + err);
@@ -215,8 +216,16 @@ class Mesher {
     return true;
   }
 
+  /// RBG App. A placements that are Sec. 3.3's are counted in the current
+  /// stage (rbg_appendix_placement.hpp).
+  void count_fallbacks() {
+    if constexpr (C::id == ConstructionId::rbg_conepair || C::id == ConstructionId::rbg_visibility)
+      ctx_.sec33_placements = &stage_->count("sec33_placements");
+  }
+
   // --- step (2)
   bool step2() {
+    count_fallbacks();
     if (std::string err = resolve_envelope_conflicts<B, C>(pieces_, ctx_, opt_, *stage_, res_.stats.max_depth);
         !err.empty())
       return fail(Step::resolve_envelope_conflicts, err);
@@ -317,6 +326,7 @@ class Mesher {
 
   // --- step (4)
   bool step4() {
+    ctx_.sec33_placements = nullptr;  // step 4 rebuilds the placements step 1-2 counted
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
     curved_nets_.resize(guards_.size() * m);
@@ -469,14 +479,9 @@ PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const Pipelin
       case ConstructionId::rbg:
         return Mesher<B, RbgConstruction<B>>(input, opt).run();
       case ConstructionId::rbg_conepair:
-      case ConstructionId::rbg_visibility: {
-        PipelineResult<typename B::FT> r;
-        r.construction = opt.construction;
-        r.failed_step = Step::input;
-        r.reason = std::string("construction ") + to_string(opt.construction) +
-                   " (RBG App. A) is not implemented in this version; rbg and bg are";
-        return r;
-      }
+        return Mesher<B, RbgConstruction<B, ConstructionId::rbg_conepair>>(input, opt).run();
+      case ConstructionId::rbg_visibility:
+        return Mesher<B, RbgConstruction<B, ConstructionId::rbg_visibility>>(input, opt).run();
       default:
         return Mesher<B, BgConstruction<B>>(input, opt).run();
     }

@@ -23,7 +23,11 @@ struct Variant_ {
 };
 
 using AllVariants = ::testing::Types<Variant_<ExactBackend, ConstructionId::bg>, Variant_<FloatBackend, ConstructionId::bg>,
-                                     Variant_<ExactBackend, ConstructionId::rbg>, Variant_<FloatBackend, ConstructionId::rbg>>;
+                                     Variant_<ExactBackend, ConstructionId::rbg>, Variant_<FloatBackend, ConstructionId::rbg>,
+                                     Variant_<ExactBackend, ConstructionId::rbg_conepair>,
+                                     Variant_<FloatBackend, ConstructionId::rbg_conepair>,
+                                     Variant_<ExactBackend, ConstructionId::rbg_visibility>,
+                                     Variant_<FloatBackend, ConstructionId::rbg_visibility>>;
 struct VariantName {
   template <class T>
   static std::string GetName(int) {
@@ -97,9 +101,11 @@ TYPED_TEST(ConstructionTest, CircleAndEllipseNeedMoreBisectionsForLargerMu) {
     EXPECT_TRUE(certify(r, inst.set).certified());
     bis[k] = r.stats.count("step2", "bisections");
   }
-  // RBG Fig. 8: a larger mu gives taller elements that need more bisections.
+  // RBG Fig. 8: a larger mu gives taller elements that need more bisections
+  // (rbg, rbg-conepair); rbg-visibility's less tall elements (RBG App. A)
+  // need none more here.
   EXPECT_EQ(bis[0], 2u);
-  EXPECT_EQ(bis[1], 4u);
+  EXPECT_EQ(bis[1], TypeParam::construction == ConstructionId::rbg_visibility ? 2u : 4u);
 }
 
 TYPED_TEST(ConstructionTest, EveryOPointOfFig7IsCertified) {

@@ -1,0 +1,363 @@
+// The two placements of RBG App. A ("Alternative Element Constructions"):
+// `rbg-conepair` (individual cone pairs, Fig. 15) and `rbg-visibility`
+// (visibility cones and trimmed segments). Both replace Sec. 3.3's choice of
+// the tip and the second row; the rest of the element (Theorem 1's net and
+// weights, the envelope) is the rbg construction's (construction_rbg.hpp).
+//
+// Everything happens on lines L(t) parallel to d. A point is written in the
+// frame x = p_0 + s d + t n (d the chord direction when the piece is guardable
+// with respect to it, else the side frame's axis: line_frame()),
+// so L(t) is {t = const} and every region bound becomes a linear function
+// s = a + b t (a `Bound`): a closed half-plane cross(u, x - a) >= 0 is
+// alpha + beta s + gamma t >= 0, a left bound if beta > 0, a right bound if
+// beta < 0, a floor on t if beta = 0. gamma > 0 for every half-plane used
+// here (n lies strictly inside every cone: all their directions are within
+// 90 degrees of d), which is why segments grow with t and why moving a point
+// by delta n (delta > 0) puts a point of a region's boundary strictly inside.
+//
+// Per i = 0 .. n-1 a region gives a segment [l_i(t), r_i(t)] on L(t):
+//   conepair:   R_i = V1_i cap V2_i, the kernel segment k_i(t).
+//   visibility: V1_i replaced by the visibility cone of the control segment
+//               p_i p_{i+1} (visibility_halfplanes()), and the segments trimmed:
+//               l_i = max_{j <= i} l_j, r_i = min_{j >= i} r_j (App. A).
+// t_min: the lowest level where every segment is non-empty (the highest of
+// the regions' lowest points m_i, App. A), and above every control point
+// (below). For a base level b >= t_min, L is at t = b + delta with
+// delta = mu w^2 / w_hat, and q_0, q_{n-1} are the points r_0(b), l_{n-1}(b) moved
+// by delta n (the paper's shift "mu (w^2/w_hat) d-perp"), except at b = 0 (p_0's
+// level, where t_min lies whenever the piece bulges away from the guarded
+// side): there r_0(0) is p_0 itself, the apex of region 0, q_0 would land
+// straight above p_0, the inner angle at p_0 would stay 90 degrees under
+// bisection (Lemma 7 fails) and step (2) would bisect at sharp corners
+// without end (1870 bisections instead of rbg's 14 on the RBG gear). So at
+// b = 0, q_0 lies on L at half of min(r_0(delta), l_{n-1}(0)): strictly inside
+// k_0, left of q_{n-1}, and at an inner angle that converges to 0 (both
+// terms are O(w) while delta is O(w^2)). The tip is where the lines p_0 q_0
+// and p_n q_{n-1} meet; q_i <- 1/2 (max(q_{i-1}, l_i) + min(q_{n-1}, r_i)) at L's
+// level (App. A).
+// The candidates for b are t_min, the kinks of r_0 and l_{n-1} above t_min,
+// and just below (by delta) each level where r_0 and l_{n-1} meet ("near
+// t_max", Fig. 15 right); the valid candidate with the lowest tip wins (the
+// paper's remark: the height-optimal t lies at one of them).
+//
+// Two conditions the paper leaves implicit are made explicit: L lies above
+// every control point p_0 .. p_n (otherwise a first-row triangle
+// (q_i, p_{i+1}, q_{i+1}) or a straight side is inverted; with d parallel to
+// the chord, as in the paper's figures, the regions imply it), and a candidate
+// is valid only if q_0 lies strictly left of q_{n-1} on L and the tip lies
+// strictly beyond both on its sides.
+//
+// When k_0 and k_{n-1} already overlap at every candidate level (common: the
+// side of a piece that bulges away from it, whose last region reaches below
+// p_0, or an inflection where v+ = v_0 and v- = v_{n-1}), App. A's outer
+// placement has no valid level; the lowest valid tip then has q_0 and q_{n-1}
+// next to each other at a point X of every k_i, i.e. X in the common
+// intersection of all cones, which is Sec. 3.3's placement. The caller
+// (RbgConstruction::place) takes the lower of this placement and Sec. 3.3's
+// (an admissible App. A placement too), Sec. 3.3's when there is no valid
+// candidate or no second row (n = 1), and the pipeline counts per stage how
+// often Sec. 3.3's won as "sec33_placements".
+//
+// Exact: every number is rational (lines, their crossings, midpoints).
+// Float: the same formulas in doubles; the net is self-checked as for rbg.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "backends/backend_concept.hpp"
+#include "core/bezier.hpp"
+#include "core/vec2.hpp"
+
+namespace bguard::rbg {
+
+/// s = a + b t on L(t).
+template <class FT>
+struct Bound {
+  FT a, b;
+};
+
+/// The segment of a region on L(t): [max left(t), min right(t)], t >= floor.
+/// No left (right) bound: unbounded on that side.
+template <class FT>
+struct Slab {
+  std::vector<Bound<FT>> left, right;
+  std::optional<FT> floor;
+};
+
+/// The frame x = p0 + s d + t n of one side.
+template <Backend B>
+struct LineFrame {
+  using FT = typename B::FT;
+  using V = Vec2<FT>;
+  V p0, d, n;
+  FT det;  ///< cross(d, n) > 0
+
+  FT s_of(const V& x) const { return cross(x - p0, n) / det; }
+  FT t_of(const V& x) const { return cross(d, x - p0) / det; }
+  V point(const FT& s, const FT& t) const { return p0 + s * d + t * n; }
+};
+
+/// Adds the half-plane cross(u, x - a) >= 0 to a slab; false if it is not
+/// of the kind described in the header (gamma <= 0: not produced by
+/// guardable pieces, except through rounding).
+template <Backend B>
+bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Vec2<typename B::FT>& u,
+                   const Vec2<typename B::FT>& a) {
+  using FT = typename B::FT;
+  const FT alpha = cross(u, fr.p0 - a), beta = cross(u, fr.d), gamma = cross(u, fr.n);
+  if (B::compare(gamma, FT(0)) <= 0) return false;
+  const int sb = B::compare(beta, FT(0));
+  if (sb == 0) {
+    const FT f = FT(-alpha) / gamma;
+    if (!sl.floor || B::compare(f, *sl.floor) > 0) sl.floor = f;
+    return true;
+  }
+  // s = -(alpha + gamma t) / beta
+  const Bound<FT> bd{FT(-alpha) / beta, FT(-gamma) / beta};
+  (sb > 0 ? sl.left : sl.right).push_back(bd);
+  return true;
+}
+
+template <class FT>
+FT eval(const Bound<FT>& b, const FT& t) {
+  return b.a + b.b * t;
+}
+
+/// max (want_max) or min of the bounds at t; nullopt if there are none.
+template <Backend B>
+std::optional<typename B::FT> extreme_at(const std::vector<Bound<typename B::FT>>& bs, const typename B::FT& t,
+                                         bool want_max) {
+  std::optional<typename B::FT> r;
+  for (const auto& b : bs) {
+    const auto v = eval(b, t);
+    if (!r || B::compare(v, *r) * (want_max ? 1 : -1) > 0) r = v;
+  }
+  return r;
+}
+
+/// The lowest level with a segment of non-empty interior above it: the
+/// largest of the floor and, per (left, right) pair, the level where they
+/// cross. nullopt when the slab is empty or of zero width at every level;
+/// an engaged optional holding nullopt when nothing bounds it from below.
+template <Backend B>
+std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B::FT>& sl) {
+  using FT = typename B::FT;
+  std::optional<FT> lo = sl.floor;
+  for (const auto& l : sl.left)
+    for (const auto& r : sl.right) {
+      // l.a + l.b t <= r.a + r.b t  <=>  (l.b - r.b) t <= r.a - l.a
+      const FT den = l.b - r.b, num = r.a - l.a;
+      const int sd = B::compare(den, FT(0));
+      if (sd > 0) return std::nullopt;  // bounded above: not a region of a guardable piece
+      if (sd == 0) {
+        if (B::compare(num, FT(0)) <= 0) return std::nullopt;  // never of positive width
+        continue;
+      }
+      const FT t = num / den;
+      if (!lo || B::compare(t, *lo) > 0) lo = t;
+    }
+  return lo;
+}
+
+/// The pieces of the upper (want_max) or lower envelope of bounds on
+/// [t0, inf): the start level of every piece after the first (its kinks),
+/// and the bound of every piece.
+template <Backend B>
+void envelope(const std::vector<Bound<typename B::FT>>& bs, const typename B::FT& t0, bool want_max,
+              std::vector<typename B::FT>& kinks, std::vector<Bound<typename B::FT>>& pieces) {
+  using FT = typename B::FT;
+  if (bs.empty()) return;
+  const int sg = want_max ? 1 : -1;
+  // The bound that is extreme at t0, ties to the one that stays extreme.
+  std::size_t cur = 0;
+  for (std::size_t k = 1; k < bs.size(); ++k) {
+    const int c = B::compare(eval(bs[k], t0), eval(bs[cur], t0)) * sg;
+    if (c > 0 || (c == 0 && B::compare(bs[k].b, bs[cur].b) * sg > 0)) cur = k;
+  }
+  pieces.push_back(bs[cur]);
+  FT at = t0;
+  for (std::size_t guard = 0; guard < bs.size(); ++guard) {
+    std::optional<FT> next_t;
+    std::size_t next = cur;
+    for (std::size_t k = 0; k < bs.size(); ++k) {
+      if (B::compare(bs[k].b, bs[cur].b) * sg <= 0) continue;  // never overtakes
+      const FT x = (bs[cur].a - bs[k].a) / (bs[k].b - bs[cur].b);
+      if (B::compare(x, at) <= 0) continue;
+      const int c = next_t ? B::compare(x, *next_t) : -1;
+      if (c < 0 || (c == 0 && B::compare(bs[k].b, bs[next].b) * sg > 0)) next_t = x, next = k;
+    }
+    if (!next_t) break;
+    kinks.push_back(*next_t);
+    pieces.push_back(bs[next]);
+    at = *next_t;
+    cur = next;
+  }
+}
+
+/// The visibility cone of the control segment p_i p_{i+1} (App. A), as
+/// half-planes: points r with (p_i, p_{i+1}, r) positively oriented and the
+/// triangle's interior free of the control polygon. The polygon of a
+/// guardable side is monotone in d, so its part before p_i (after p_{i+1})
+/// can only enter the triangle across the side r p_i (p_{i+1} r); a vertex p_j
+/// right of the line p_i p_{i+1} cannot be inside, and the polygon's pieces
+/// left of that line stay out of the triangle when r is left of the line
+/// from p_j through p_i (j < i) and from p_{i+1} to p_j (j > i+1), for every
+/// such p_j left of the line p_i p_{i+1} (each piece then lies in the closed
+/// half-plane beyond that triangle side). This cone, bounded by lines
+/// through p_i and p_{i+1} as the paper's (its bounds on L(t) are linear), is
+/// sound and contains V1_i (whose points lie left of every control vector at
+/// p_i, and the p_j - p_{i+1} are sums of control vectors turning left of v_i);
+/// it misses the points that see the segment past a vertex beyond r, which
+/// a region with linear bounds cannot include in general
+/// (tests/backends/test_rbg_appendix.cpp checks both directions).
+/// Each half-plane is cross(first, x - second) >= 0.
+template <Backend B>
+std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> visibility_halfplanes(const Poly<typename B::FT>& p,
+                                                                                         std::size_t i) {
+  std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> hs;
+  hs.push_back({p[i + 1] - p[i], p[i]});
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    if (j == i || j == i + 1) continue;
+    if (B::orientation(p[i], p[i + 1], p[j]) <= 0) continue;
+    if (j < i) hs.push_back({p[i] - p[j], p[i]});
+    else hs.push_back({p[j] - p[i + 1], p[i + 1]});
+  }
+  return hs;
+}
+
+/// The tip and second row of one side.
+template <Backend B>
+struct SecondRow {
+  Vec2<typename B::FT> tip;
+  std::vector<Vec2<typename B::FT>> q;
+  Vec2<typename B::FT> d;  ///< the rows' direction (L's)
+};
+
+/// The direction of the lines L: the chord's (1-norm unit) when the piece is
+/// guardable with respect to it (RBG Def. 5: every control and auxiliary
+/// control vector has a positive component along it), else the side frame's
+/// axis. Along the chord, p_n lies on L(0) like p_0, as in the paper's
+/// figures; along a tilted axis L must also clear p_n, which lifts t_min to
+/// where the cones of nearly straight pieces (apex angles near pi) make k_0
+/// and k_{n-1} overlap, and App. A's outer placement has no valid level.
+template <Backend B, class Frame>
+LineFrame<B> line_frame(const Frame& f) {
+  using FT = typename B::FT;
+  using V = Vec2<FT>;
+  const V c = f.p.back() - f.p.front();
+  bool chord = true;
+  for (const Poly<FT>* pts : {&f.p, &f.aux})
+    for (std::size_t i = 0; chord && i + 1 < pts->size(); ++i)
+      chord = B::sign_dot(c, (*pts)[i + 1] - (*pts)[i]) > 0;
+  const V d = chord ? V(c / B::norm(c)) : f.axis.d;
+  const V n = chord ? perp(d) : f.axis.n;
+  return {f.p.front(), d, n, cross(d, n)};
+}
+
+/// The App. A placement (header comment) for one side, or nullopt when no
+/// candidate is valid (the caller falls back to Sec. 3.3). `Frame` is the
+/// rbg side frame (construction_rbg.hpp: p, aux, vp, vm, avp, avm, axis).
+template <Backend B, class Frame>
+std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT& delta, bool visibility) {
+  using FT = typename B::FT;
+  using V = Vec2<FT>;
+  const std::size_t n = f.p.size() - 1;
+  if (n < 2) return std::nullopt;
+  const LineFrame<B> fr = line_frame<B>(f);
+  if (B::compare(fr.det, FT(0)) <= 0) return std::nullopt;
+
+  // The regions' slabs, i = 0 .. n-1.
+  std::vector<Slab<FT>> own(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Slab<FT>& sl = own[i];
+    if (visibility) {
+      for (const auto& h : visibility_halfplanes<B>(f.p, i))
+        if (!add_halfplane<B>(sl, fr, h.first, h.second)) return std::nullopt;
+    } else {
+      if (!add_halfplane<B>(sl, fr, f.vp, f.p[i]) || !add_halfplane<B>(sl, fr, f.vm, f.p[i])) return std::nullopt;
+    }
+    if (!add_halfplane<B>(sl, fr, f.avp, f.aux[i]) || !add_halfplane<B>(sl, fr, f.avm, f.aux[i])) return std::nullopt;
+  }
+  std::vector<Slab<FT>> seg = own;
+  if (visibility) {  // trimmed segments: left bounds of j <= i, right bounds of j >= i
+    for (std::size_t i = 1; i < n; ++i)
+      seg[i].left.insert(seg[i].left.end(), seg[i - 1].left.begin(), seg[i - 1].left.end());
+    for (std::size_t i = n - 1; i-- > 0;)
+      seg[i].right.insert(seg[i].right.end(), seg[i + 1].right.begin(), seg[i + 1].right.end());
+  }
+
+  // t_min: every segment non-empty, L above every control point.
+  FT t_min(0);  // t of p_0
+  for (const auto& x : f.p)
+    if (const FT t = fr.t_of(x); B::compare(t, t_min) > 0) t_min = t;
+  for (const auto& sl : seg) {
+    const auto lo = lowest_level<B>(sl);
+    if (!lo) return std::nullopt;
+    if (*lo && B::compare(**lo, t_min) > 0) t_min = **lo;
+  }
+  const auto& right0 = seg.front().right;
+  const auto& left1 = seg.back().left;
+  if (right0.empty() || left1.empty()) return std::nullopt;
+
+  // Candidate base levels.
+  std::vector<FT> cand{t_min};
+  std::vector<Bound<FT>> pieces0, pieces1;
+  envelope<B>(right0, t_min, false, cand, pieces0);
+  envelope<B>(left1, t_min, true, cand, pieces1);
+  for (const auto& a : pieces0)
+    for (const auto& b : pieces1) {
+      if (B::compare(a.b, b.b) == 0) continue;
+      const FT x = (b.a - a.a) / (a.b - b.b) - delta;  // just below where r_0 meets l_{n-1}
+      if (B::compare(x, t_min) > 0) cand.push_back(x);
+    }
+
+  const V pn = f.p.back();
+  const FT sn = fr.s_of(pn), tn = fr.t_of(pn);
+  std::optional<SecondRow<B>> best;
+  FT best_level(0);
+  std::vector<FT> s(n);
+  for (const FT& b : cand) {
+    const FT tl = b + delta;
+    const FT s1 = *extreme_at<B>(left1, b, true);
+    FT s0 = *extreme_at<B>(right0, b, false);
+    // At p_0's own level r_0 is p_0 (the apex of region 0): q_0 moves along
+    // L towards the right end of k_0 instead (header).
+    if (B::compare(b, FT(0)) == 0) {
+      s0 = *extreme_at<B>(right0, tl, false);
+      if (B::compare(s1, s0) < 0) s0 = s1;
+      s0 = s0 / FT(2);
+    }
+    if (B::compare(s0, s1) >= 0) continue;
+    // Tip: lambda (s0, tl) = (sn, tn) + mu (s1 - sn, tl - tn), lambda, mu > 1.
+    const FT det = (s1 - sn) * tl - s0 * (tl - tn);
+    if (B::compare(det, FT(0)) == 0) continue;
+    const FT lambda = ((s1 - sn) * tn - sn * (tl - tn)) / det;
+    const FT mu = (s0 * tn - tl * sn) / det;
+    if (B::compare(lambda, FT(1)) <= 0 || B::compare(mu, FT(1)) <= 0) continue;
+    const FT level = lambda * tl;
+    if (best && B::compare(level, best_level) >= 0) continue;
+    // The second row between them (App. A's assignment).
+    s[0] = s0;
+    s[n - 1] = s1;
+    bool ok = true;
+    for (std::size_t i = 1; i + 1 < n && ok; ++i) {
+      FT lo = s[i - 1], hi = s1;
+      if (const auto l = extreme_at<B>(seg[i].left, tl, true); l && B::compare(*l, lo) > 0) lo = *l;
+      if (const auto r = extreme_at<B>(seg[i].right, tl, false); r && B::compare(*r, hi) < 0) hi = *r;
+      if (B::compare(lo, hi) >= 0) ok = false;
+      else s[i] = (lo + hi) / FT(2);
+    }
+    if (!ok) continue;
+    SecondRow<B> row;
+    row.q.resize(n);
+    for (std::size_t i = 0; i < n; ++i) row.q[i] = fr.point(s[i], tl);
+    row.tip = f.p.front() + lambda * (row.q[0] - f.p.front());
+    row.d = fr.d;
+    best = std::move(row);
+    best_level = level;
+  }
+  return best;
+}
+
+}  // namespace bguard::rbg

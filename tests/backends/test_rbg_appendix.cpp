@@ -1,0 +1,196 @@
+// RBG App. A placements (backends/rbg_appendix_placement.hpp): exact values
+// on a hand-computed arch, the visibility cones against a brute-force
+// visibility test, the Sec. 3.3 case, and termination at sharp corners.
+#include <gtest/gtest.h>
+
+#include "backends/construction_rbg.hpp"
+#include "backends/curve_axis.hpp"
+#include "backends/pipeline.hpp"
+#include "core/rational_bezier.hpp"
+#include "datasets_gen/named.hpp"
+#include "verify/verify_mesh.hpp"
+
+
+namespace bguard::test {
+namespace {
+
+using B = ExactBackend;
+using Q = Rational;
+using Conepair = RbgConstruction<B, ConstructionId::rbg_conepair>;
+using Visibility = RbgConstruction<B, ConstructionId::rbg_visibility>;
+
+Piece<B> left_piece(Poly<Q> c) {
+  Piece<B> p;
+  p.c = std::move(c);
+  p.guard_right = false;
+  p.w_hat = B::norm(p.c.front() - p.c.back());
+  return p;
+}
+
+/// "(x, y)" exactly, for readable comparisons.
+std::string str(const Vec2<Q>& v) { return "(" + rational_to_string(v.x) + ", " + rational_to_string(v.y) + ")"; }
+
+ConstructionContext<B> context() {
+  ConstructionContext<B> ctx;
+  ctx.mu = Q(1, 100);
+  return ctx;
+}
+
+// The arch p = (0,0), (1,1), (2,1), (3,0) guarded above, by hand: d = (1, 0)
+// (the chord, 1-norm unit), n = (0, 1); v+ = (1,1), v- = (1,-1), unit weights
+// (red cones = blue cones). k_0(t) = [-t, t], k_1(t) = [2-t, t], k_2(t) =
+// [3-t, t+1]; t_min = 1 (m_1 = p_1, m_2 = p_2); delta = mu w^2/w_hat = 3/100;
+// r_0 = t meets l_2 = 3-t at t = 3/2. Candidates: b = 1 (L at 1.03, q_0 =
+// (1, 1.03), q_2 = (2, 1.03), tip level 1.545) and b = 3/2 - delta (L at 3/2,
+// q_0 = (1.47, 1.5), q_2 = (1.53, 1.5), tip level 1.5 * 1.5/1.47 = 75/49);
+// q_1 = 1/2 (max(1.47, l_1 = 0.5) + min(1.53, r_1 = 1.5)) = 1.485. Sec. 3.3's
+// tip, the common region's lowest point (3/2, 3/2) raised by delta, is at
+// 153/100 < 75/49: on this arch App. A's candidates cannot beat it.
+const Poly<Q> kArch{{0, 0}, {1, 1}, {2, 1}, {3, 0}};
+
+TEST(RbgAppendix, ConePairCandidatesOfTheArchAreTheHandComputedOnes) {
+  const auto ctx = context();
+  const Piece<B> p = left_piece(kArch);
+  const auto f = Conepair::frame(p, 0, ctx);
+  ASSERT_TRUE(f);
+  const auto row = rbg::place_appendix<B>(*f, Q(3, 100), false);
+  ASSERT_TRUE(row);
+  EXPECT_EQ(str(row->d), "(1, 0)");
+  EXPECT_EQ(str(row->tip), "(3/2, 75/49)");
+  ASSERT_EQ(row->q.size(), 3u);
+  EXPECT_EQ(str(row->q[0]), "(147/100, 3/2)");
+  EXPECT_EQ(str(row->q[1]), "(297/200, 3/2)");
+  EXPECT_EQ(str(row->q[2]), "(153/100, 3/2)");
+  // Visibility: for this convex arch every visibility cone is a half-plane
+  // bounded by its control segment, and the red cones bind: the same element.
+  const auto vis = rbg::place_appendix<B>(*f, Q(3, 100), true);
+  ASSERT_TRUE(vis);
+  EXPECT_EQ(str(vis->tip), str(row->tip));
+  EXPECT_EQ(vis->q, row->q);
+  // The construction takes the lower tip, Sec. 3.3's, and counts it.
+  std::size_t counted = 0;
+  auto counting = ctx;
+  counting.sec33_placements = &counted;
+  const auto pl = Conepair::place(*f, p, counting);
+  ASSERT_TRUE(pl);
+  EXPECT_EQ(str(pl->tip), "(3/2, 153/100)");
+  EXPECT_EQ(counted, 1u);
+}
+
+TEST(RbgAppendix, Fig7ElementsAreNeverTallerThanSec33AndSometimesLess) {
+  // RBG App. A: "less tall (and less distorted)" elements. Every side of
+  // every Fig. 7 curve, every o: App. A's element is at most as tall as
+  // Sec. 3.3's and strictly less tall on some; each passes its self-check.
+  const auto ctx0 = context();
+  int lower[2] = {0, 0}, sides = 0;
+  for (const auto& inst : gen::named_instances("rbg-fig7"))
+    for (OPoint o : {OPoint::midpoint, OPoint::p0, OPoint::below_w, OPoint::below_half_w}) {
+      SCOPED_TRACE(inst.name + " o=" + to_string(o));
+      auto ctx = ctx0;
+      ctx.o_point = o;
+      const auto& c = inst.set.curves.front();
+      Piece<B> base;
+      base.c = Poly<Q>(c.poles.begin(), c.poles.end());
+      if (!c.is_polynomial()) {  // the pipeline's form of a rational curve
+        const auto form = unit_end_weight_form(homogeneous(c));
+        base.c = form.p;
+        base.w = form.w;
+      }
+      base.w_hat = B::norm(base.c.front() - base.c.back());
+      if (!RbgConstruction<B>::guardable(base, ctx)) continue;  // bisected first: not this comparison
+      for (int k = 0; k < 2; ++k) {
+        Piece<B> a = base, x = base;
+        ASSERT_TRUE(RbgConstruction<B>::make_guarded(a, ctx));
+        const bool ok = k == 0 ? Conepair::make_guarded(x, ctx) : Visibility::make_guarded(x, ctx);
+        ASSERT_TRUE(ok);
+        EXPECT_LE(x.height, a.height);
+        if (x.height < a.height) ++lower[k];
+        const int n = int(base.c.size()) - 1;
+        std::vector<Vec2<Q>> net(triangle_point_count(n));
+        std::vector<Q> w(net.size());
+        for (int side = 0; side < 2; ++side)
+          EXPECT_EQ(k == 0 ? Conepair::element(x, side, ctx, net.data(), w.data(), true)
+                           : Visibility::element(x, side, ctx, net.data(), w.data(), true),
+                    "");
+      }
+      ++sides;
+    }
+  EXPECT_GT(sides, 10);
+  EXPECT_GT(lower[0], 0);
+  EXPECT_GT(lower[1], 0);
+}
+
+/// Brute force: is some control-polygon point strictly inside the open
+/// triangle (a, b, r)? Vertices and 16 points per edge (exact rationals).
+bool polygon_enters(const Poly<Q>& p, const Vec2<Q>& a, const Vec2<Q>& b, const Vec2<Q>& r) {
+  auto inside = [&](const Vec2<Q>& x) {
+    return B::orientation(a, b, x) > 0 && B::orientation(b, r, x) > 0 && B::orientation(r, a, x) > 0;
+  };
+  for (std::size_t k = 0; k + 1 < p.size(); ++k)
+    for (int s = 0; s <= 16; ++s)
+      if (inside(p[k] + Q(s, 16) * (p[k + 1] - p[k]))) return true;
+  return false;
+}
+
+TEST(RbgAppendix, VisibilityConesSeeTheirSegmentAndContainTheBlueCones) {
+  // A d-monotone polygon with a turn back up: p_3 and p_4 lie left of the
+  // line p_0 p_1 and hide parts of it (App. A: the triangle (p_i, p_{i+1}, r)
+  // positively oriented with its interior free of the polygon).
+  const Poly<Q> p{{0, 0}, {2, 0}, {3, Q(-1, 2)}, {4, 1}, {5, 3}};
+  const Poly<Q> v = control_vectors(p);
+  const auto cone = vector_cone<B>(v.begin(), v.end());
+  ASSERT_TRUE(cone);
+  const auto [vm, vp] = *cone;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    SCOPED_TRACE(i);
+    const auto hs = rbg::visibility_halfplanes<B>(p, i);
+    int seen = 0, blue = 0, hidden = 0;
+    for (int x = -8; x <= 16; ++x)
+      for (int y = -4; y <= 12; ++y) {
+        const Vec2<Q> r{Q(x, 2), Q(y, 2)};
+        if (B::orientation(p[i], p[i + 1], r) <= 0) continue;  // not a proper triangle
+        bool member = true;
+        for (const auto& h : hs) member = member && sgn(cross(h.first, r - h.second)) >= 0;
+        const bool enters = polygon_enters(p, p[i], p[i + 1], r);
+        // Sound: a point of the cone sees the whole segment.
+        if (member) EXPECT_FALSE(enters) << "r = (" << x << "/2, " << y << "/2)";
+        // Larger than the blue cone V1_i (apex p_i, from v+ ccw to -v-).
+        if (sgn(cross(vp, r - p[i])) >= 0 && sgn(cross(vm, r - p[i])) >= 0) {
+          EXPECT_TRUE(member) << "r = (" << x << "/2, " << y << "/2)";
+          ++blue;
+        }
+        seen += member;
+        hidden += enters;
+      }
+    EXPECT_GT(seen, blue);  // strictly larger than V1_i on this polygon
+    if (i == 0) EXPECT_GT(hidden, 0);  // p_3, p_4 hide part of the plane from p_0 p_1
+  }
+}
+
+template <class Backend>
+PipelineResult<typename Backend::FT> mesh(const CurveSet& set, ConstructionId c) {
+  PipelineOptions opt;
+  opt.construction = c;
+  return run_pipeline<Backend>(set, opt);
+}
+
+TEST(RbgAppendix, SharpCornersOfTheGearNeedNoMoreBisectionsThanRbg) {
+  // The gear's sharp corners: with q_0 straight above p_0 (the paper's shift
+  // taken literally when t_min = 0) step (2) needed 1870 bisections, rbg 14.
+  const auto inst = gen::named_instances("rbg-fig9-gear").front();
+  const auto base = mesh<FloatBackend>(inst.set, ConstructionId::rbg);
+  ASSERT_TRUE(base.ok) << base.reason;
+  for (ConstructionId c : {ConstructionId::rbg_conepair, ConstructionId::rbg_visibility}) {
+    SCOPED_TRACE(to_string(c));
+    const auto r = mesh<FloatBackend>(inst.set, c);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_LE(r.stats.count("step2", "bisections"), base.stats.count("step2", "bisections"));
+    verify::VerifyOptions vo;
+    vo.quality = false;
+    vo.conformance = verify::ConformanceMode::rounded;
+    EXPECT_TRUE(verify::verify_mesh(exact_copy(r.mesh), inst.set, vo).certified());
+  }
+}
+
+}  // namespace
+}  // namespace bguard::test
