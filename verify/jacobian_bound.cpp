@@ -291,6 +291,262 @@ std::vector<Rational> rational_coefficients(const Tables& T, const Vec2<Rational
   return c;
 }
 
+// --- rational filters ------------------------------------------------------
+//
+// Both stages work on the homogeneous net translated to the element's first
+// control point p_0: H_q = (w_q (x_q - x_0), w_q (y_q - y_0), w_q). That is
+// L P*_q with L = [[1, 0, -x_0], [0, 1, -y_0], [0, 0, 1]], det L = 1, so every
+// det3 and hence every coefficient E_g is unchanged (exactly), while the
+// entries are of the element's size rather than of its distance from the
+// origin (no cancellation between the coordinates' leading digits).
+
+/// Tables of the rational formula, O(N1 N(2n-2)) in size: the triple (a, b, e)
+/// of degree n-1 has weight M(a) M(b) M(e) = pair_w[a N1 + b] M(e) and index
+/// g = gg[pair_g[a N1 + b] N1 + e] of degree 3n-3; per g the sum of the
+/// weights of its triples.
+struct RationalTables {
+  std::vector<std::uint32_t> gg;
+  std::vector<unsigned long> m1;  // M(e), degree n-1
+  std::vector<double> m1d;        // exact double copy
+  std::vector<I> pair_wi;         // enclosure of M(a) M(b)
+  bool fits = true;               // every M(e) < 2^53 (exact double, fits unsigned long)
+  std::vector<mpz_class> g_weight_sum;
+  std::vector<Rational> scale;    // n^2 / M(g), degree 3n-3
+  std::vector<I> scale_i;         // its enclosure
+  explicit RationalTables(const Tables& T) {
+    const std::size_t N1 = T.s1.idx.size(), N2 = T.sm.idx.size();
+    m1.resize(N1);
+    m1d.resize(N1);
+    for (std::size_t e = 0; e < N1; ++e) {
+      const mpz_class& m = T.s1.multinomial[e];
+      if (mpz_sizeinbase(m.get_mpz_t(), 2) > 53 || !mpz_fits_ulong_p(m.get_mpz_t())) fits = false;
+      m1[e] = fits ? mpz_get_ui(m.get_mpz_t()) : 0;
+      m1d[e] = m.get_d();
+    }
+    pair_wi.resize(N1 * N1);
+    std::vector<mpz_class> pair_sum(N2);  // sum of M(a) M(b) over the pairs of each degree-(2n-2) index
+    for (std::size_t ab = 0; ab < N1 * N1; ++ab) {
+      pair_wi[ab] = enclose(Rational(T.pair_w[ab]));
+      pair_sum[T.pair_g[ab]] += T.pair_w[ab];
+    }
+    gg.resize(N2 * N1);
+    g_weight_sum.assign(T.sr.idx.size(), mpz_class(0));
+    for (std::size_t pg = 0; pg < N2; ++pg)
+      for (std::size_t e = 0; e < N1; ++e) {
+        const auto& x = T.sm.idx[pg];
+        const auto& z = T.s1.idx[e];
+        const std::size_t g = T.sr.at(x[0] + z[0], x[1] + z[1]);
+        gg[pg * N1 + e] = std::uint32_t(g);
+        g_weight_sum[g] += pair_sum[pg] * T.s1.multinomial[e];
+      }
+    scale.resize(T.sr.idx.size());
+    scale_i.resize(T.sr.idx.size());
+    for (std::size_t k = 0; k < scale.size(); ++k) {
+      scale[k] = Rational(T.n * T.n) / Rational(T.sr.multinomial[k]);
+      scale_i[k] = enclose(scale[k]);
+    }
+  }
+};
+
+const RationalTables& rational_tables(int n) {
+  static std::mutex mu;
+  static std::map<int, std::unique_ptr<RationalTables>> cache;
+  const Tables& T = tables(n);
+  std::lock_guard<std::mutex> lock(mu);
+  auto& slot = cache[n];
+  if (!slot) slot = std::make_unique<RationalTables>(T);
+  return *slot;
+}
+
+/// Outcome of a filter stage: +1 every coefficient certainly > 0, -1 a corner
+/// coefficient certainly < 0 (det J < 0 at that corner: W > 0 there), 0
+/// undecided at this precision. *lb: a rigorous lower bound (rounded down) of
+/// the smallest coefficient (when the stage decided).
+struct FilterOutcome {
+  int sign = 0;
+  double lb = 0;
+};
+
+/// First stage: the coefficients E_g in double interval arithmetic
+/// (CGAL::Interval_nt, upward rounding set by the caller) from enclosures of
+/// the exact inputs; the translation is done in intervals too, so [x_q] - [x_0]
+/// encloses x_q - x_0 and [w_q] ([x_q] - [x_0]) encloses w_q (x_q - x_0).
+FilterOutcome rational_coefficients_filtered(const Tables& T, const RationalTables& R, const Vec2<Rational>* p,
+                                             const Rational* w) {
+  FilterOutcome out;
+  if (!R.fits) return out;
+  const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
+  thread_local std::vector<std::array<I, 3>> h;
+  thread_local std::vector<I> c;
+  h.resize(Nn);
+  const I x0 = enclose(p[0].x), y0 = enclose(p[0].y);
+  for (std::size_t q = 0; q < Nn; ++q) {
+    const I wq = enclose(w[q]);
+    h[q] = q == 0 ? std::array<I, 3>{I(0), I(0), wq}  // x_0 - x_0 = 0 exactly
+                  : std::array<I, 3>{wq * (enclose(p[q].x) - x0), wq * (enclose(p[q].y) - y0), wq};
+    for (const I& v : h[q])
+      if (!CGAL::is_finite(v)) return out;
+  }
+  c.assign(T.sr.idx.size(), I(0));
+  for (std::size_t a = 0; a < N1; ++a) {
+    const auto& A = h[T.up[a][0]];
+    for (std::size_t b = 0; b < N1; ++b) {
+      const auto& B = h[T.up[b][1]];
+      // The 2x2 minors of A, B (times M(a) M(b)) for the expansion along C.
+      const I wab = R.pair_wi[a * N1 + b];
+      const I m01 = (A[0] * B[1] - A[1] * B[0]) * wab;
+      const I m02 = (A[0] * B[2] - A[2] * B[0]) * wab;
+      const I m12 = (A[1] * B[2] - A[2] * B[1]) * wab;
+      const std::uint32_t* g = &R.gg[std::size_t(T.pair_g[a * N1 + b]) * N1];
+      for (std::size_t e = 0; e < N1; ++e) {
+        const auto& C = h[T.up[e][2]];
+        c[g[e]] += (C[2] * m01 - C[1] * m02 + C[0] * m12) * I(R.m1d[e]);
+      }
+    }
+  }
+  double lb = std::numeric_limits<double>::infinity();
+  bool all_positive = true;
+  for (std::size_t g = 0; g < c.size(); ++g) {
+    c[g] *= R.scale_i[g];
+    if (!(c[g].inf() > 0)) all_positive = false;
+    lb = std::min(lb, c[g].inf());  // NaN-free: inputs finite, weights finite
+  }
+  if (all_positive) return {+1, lb};
+  const int m = T.sr.d;
+  for (const std::size_t g : {T.sr.at(m, 0), T.sr.at(0, m), T.sr.at(0, 0)})
+    if (c[g].sup() < 0) return {-1, lb};
+  return out;
+}
+
+/// floor(v 2^s) (s may be negative).
+void floor_scaled(mpz_class& out, const Rational& v, long s) {
+  if (s >= 0) {
+    mpz_mul_2exp(out.get_mpz_t(), v.get_num_mpz_t(), mp_bitcnt_t(s));
+    mpz_fdiv_q(out.get_mpz_t(), out.get_mpz_t(), v.get_den_mpz_t());
+  } else {
+    mpz_class den;
+    mpz_mul_2exp(den.get_mpz_t(), v.get_den_mpz_t(), mp_bitcnt_t(-s));
+    mpz_fdiv_q(out.get_mpz_t(), v.get_num_mpz_t(), den.get_mpz_t());
+  }
+}
+
+/// floor(log2 |v|) within one (v != 0): the position of the leading bit.
+long log2_estimate(const Rational& v) {
+  return long(mpz_sizeinbase(v.get_num_mpz_t(), 2)) - long(mpz_sizeinbase(v.get_den_mpz_t(), 2));
+}
+
+/// Second stage, for elements too small or too thin for doubles: integers at
+/// `bits` bits relative to the element's size with an a-priori error bound,
+/// and no gcd anywhere (the exact path's cost is the canonicalisation of
+/// fractions of hundreds of digits). In units of 2^-k (coordinates) and 2^-j
+/// (weights):
+///   DX_q = floor(x_q 2^k) - floor(x_0 2^k),  |x_q - x_0| 2^k in (DX_q - 1, DX_q + 1);
+///   W_q = floor(w_q 2^j),                     w_q 2^j in [W_q, W_q + 1);
+///   HX_q = W_q DX_q (exact integers), so |w_q (x_q - x_0) 2^(j+k) - HX_q| < Bw + Bx + 1 =: ex
+/// with Bw = max W_q, Bx = max |DX_q|, |DY_q| (likewise HY_q; HW_q = W_q with
+/// error < 1 =: ew). Each of the six products of a det3 has one entry of each
+/// row; with |HX|, |HY| <= Ax = Bw Bx and |HW| <= Aw = Bw its error is below
+/// delta = (Ax + ex)^2 (Aw + ew) - Ax^2 Aw (monotone in the entry bounds).
+/// So S_g = sum M(a)M(b)M(e) det3(HX, HY, HW) differs from the exact
+/// E_g M(g) / n^2 2^(2k+3j) by less than T_g = 6 delta sum_{triples of g} M.
+FilterOutcome rational_coefficients_fixed_point(const Tables& T, const RationalTables& R, const Vec2<Rational>* p,
+                                                const Rational* w, long bits) {
+  FilterOutcome out;
+  if (!R.fits) return out;
+  const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
+  // Coordinate scale: from the largest coordinate (coarse), refined on the
+  // differences (an element far below the coordinates' size needs more steps).
+  long emax = std::numeric_limits<long>::min();
+  for (std::size_t q = 0; q < Nn; ++q)
+    for (const Rational* v : {&p[q].x, &p[q].y})
+      if (sgn(*v) != 0) emax = std::max(emax, log2_estimate(*v) + 1);
+  if (emax == std::numeric_limits<long>::min()) return out;  // every point at the origin: degenerate
+  long wmax = std::numeric_limits<long>::min();
+  for (std::size_t q = 0; q < Nn; ++q) wmax = std::max(wmax, log2_estimate(w[q]) + 1);  // w > 0 (checked)
+  const long j = bits - wmax;
+  thread_local std::vector<mpz_class> X, Y, HX, HY, HW, S;
+  X.resize(Nn); Y.resize(Nn); HX.resize(Nn); HY.resize(Nn); HW.resize(Nn);
+  long k = bits - emax;
+  mpz_class bx;
+  for (int round = 0;; ++round) {
+    for (std::size_t q = 0; q < Nn; ++q) {
+      floor_scaled(X[q], p[q].x, k);
+      floor_scaled(Y[q], p[q].y, k);
+    }
+    for (std::size_t q = Nn; q-- > 0;) {
+      X[q] -= X[0];
+      Y[q] -= Y[0];
+    }
+    long dbits = 0;
+    for (std::size_t q = 1; q < Nn; ++q)
+      for (const mpz_class* d : {&X[q], &Y[q]})
+        if (sgn(*d) != 0) dbits = std::max(dbits, long(mpz_sizeinbase(d->get_mpz_t(), 2)));
+    if (dbits >= bits - 1) break;
+    if (round == 4) return out;  // (numerically) a point
+    k += bits - dbits;
+  }
+  mpz_class bw(0);
+  bx = 0;
+  for (std::size_t q = 0; q < Nn; ++q) {
+    floor_scaled(HW[q], w[q], j);
+    if (HW[q] > bw) bw = HW[q];
+    for (const mpz_class* d : {&X[q], &Y[q]})
+      if (mpz_cmpabs(d->get_mpz_t(), bx.get_mpz_t()) > 0) bx = abs(*d);
+    HX[q] = HW[q] * X[q];
+    HY[q] = HW[q] * Y[q];
+  }
+  const mpz_class ax = bw * bx, aw = bw, ex = bw + bx + 1, ew = 1;
+  const mpz_class delta = (ax + ex) * (ax + ex) * (aw + ew) - ax * ax * aw;
+  S.assign(T.sr.idx.size(), mpz_class(0));
+  mpz_class m01, m02, m12, det;
+  for (std::size_t a = 0; a < N1; ++a) {
+    const std::uint32_t A = T.up[a][0];
+    for (std::size_t b = 0; b < N1; ++b) {
+      const std::uint32_t B = T.up[b][1];
+      mpz_mul(m01.get_mpz_t(), HX[A].get_mpz_t(), HY[B].get_mpz_t());
+      mpz_submul(m01.get_mpz_t(), HY[A].get_mpz_t(), HX[B].get_mpz_t());
+      mpz_mul(m02.get_mpz_t(), HX[A].get_mpz_t(), HW[B].get_mpz_t());
+      mpz_submul(m02.get_mpz_t(), HW[A].get_mpz_t(), HX[B].get_mpz_t());
+      mpz_mul(m12.get_mpz_t(), HY[A].get_mpz_t(), HW[B].get_mpz_t());
+      mpz_submul(m12.get_mpz_t(), HW[A].get_mpz_t(), HY[B].get_mpz_t());
+      const mpz_class& wab = T.pair_w[a * N1 + b];
+      m01 *= wab;
+      m02 *= wab;
+      m12 *= wab;
+      const std::uint32_t* g = &R.gg[std::size_t(T.pair_g[a * N1 + b]) * N1];
+      for (std::size_t e = 0; e < N1; ++e) {
+        const std::uint32_t C = T.up[e][2];
+        mpz_mul(det.get_mpz_t(), HW[C].get_mpz_t(), m01.get_mpz_t());
+        mpz_submul(det.get_mpz_t(), HY[C].get_mpz_t(), m02.get_mpz_t());
+        mpz_addmul(det.get_mpz_t(), HX[C].get_mpz_t(), m12.get_mpz_t());
+        mpz_addmul_ui(S[g[e]].get_mpz_t(), det.get_mpz_t(), R.m1[e]);
+      }
+    }
+  }
+  const mpz_class six_delta = 6 * delta;
+  auto threshold = [&](std::size_t g) { return mpz_class(six_delta * R.g_weight_sum[g]); };
+  auto lower_bound = [&] {
+    // E_g >= scale_g (S_g - T_g) / 2^(2k+3j).
+    double lb = std::numeric_limits<double>::infinity();
+    const long e2 = 2 * k + 3 * j;
+    for (std::size_t g = 0; g < S.size(); ++g) {
+      Rational v(mpz_class(S[g] - threshold(g)));
+      if (e2 >= 0) mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e2));
+      else mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e2));
+      v *= R.scale[g];
+      lb = std::min(lb, enclose(v).inf());
+    }
+    return lb;
+  };
+  bool all_positive = true;
+  for (std::size_t g = 0; g < S.size() && all_positive; ++g) all_positive = S[g] > threshold(g);
+  if (all_positive) return {+1, lower_bound()};
+  const int m = T.sr.d;
+  for (const std::size_t g : {T.sr.at(m, 0), T.sr.at(0, m), T.sr.at(0, 0)})
+    if (mpz_class(-S[g]) > threshold(g)) return {-1, lower_bound()};
+  return out;
+}
+
 // --- exact adaptive subdivision -------------------------------------------
 
 struct Leaf {
@@ -436,6 +692,37 @@ ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const Jac
   }
   const Tables& T = tables(n);
   const Vec2<Rational>* p = mesh.control_points.data() + t * per;
+  if (opt.use_filter && rational) {
+    // Rational: double intervals, then integers at 128 and 512 bits relative
+    // to the element (no gcd), then the exact coefficients. A filter stage
+    // decides "regular" (every coefficient certainly > 0) or "irregular" (a
+    // corner coefficient certainly < 0: det J < 0 at that corner).
+    const RationalTables& R = rational_tables(n);
+    const Rational* w = mesh.weights.data() + t * per;
+    if (stats) ++stats->filter_calls;
+    FilterOutcome f;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      f = rational_coefficients_filtered(T, R, p, w);
+    }
+    if (f.sign != 0) {
+      if (stats) ++stats->filter_certified;
+    } else {
+      for (const long bits : {128L, 512L}) {
+        f = rational_coefficients_fixed_point(T, R, p, w, bits);
+        if (f.sign != 0) {
+          if (stats) ++stats->fixed_point_certified;
+          break;
+        }
+      }
+    }
+    if (f.sign != 0) {
+      ElementBound r;
+      r.status = f.sign > 0 ? ElementStatus::certified_regular : ElementStatus::certified_irregular;
+      r.lower_bound = f.lb;
+      return r;
+    }
+  }
   if (opt.use_filter && !rational) {
     if (stats) ++stats->filter_calls;
     thread_local std::vector<I> c;

@@ -32,6 +32,17 @@
 // error bound (no gcd: certifies tiny and thin elements, e.g. in a 1e-30
 // degree corner, where doubles cannot). Otherwise the exact coefficients are
 // computed.
+// Rational elements have the same two stages on E (jacobian_bound.cpp): the
+// homogeneous net is first translated to the element's first control point,
+// H_q = (w_q (x_q - x_0), w_q (y_q - y_0), w_q), a linear map of determinant 1
+// that leaves every det3, hence every E_g, exactly unchanged; then (1) double
+// intervals on enclosures of the exact inputs and (2) integers at 128 / 512 bits
+// relative to the element (floored coordinates and weights, exact integer
+// det3 sums, an a-priori bound on the flooring error). Either stage decides
+// "regular" (every coefficient certainly > 0) or "irregular" (a corner
+// coefficient certainly < 0: W > 0, so det J < 0 at that corner); otherwise
+// the exact coefficients (and exact subdivision) decide, as before. A
+// coefficient that is exactly 0 is never decided by a filter.
 #pragma once
 
 #include <cstdint>
@@ -55,8 +66,8 @@ struct JacobianBoundOptions {
 /// Counters for the report (summed over elements).
 struct JacobianStats {
   std::size_t filter_calls = 0;
-  std::size_t filter_certified = 0;   ///< elements decided by the filter alone
-  std::size_t fixed_point_certified = 0;  ///< elements certified by the fixed-point stage (tiny or thin elements)
+  std::size_t filter_certified = 0;   ///< elements decided by the double filter alone (rational: regular or irregular)
+  std::size_t fixed_point_certified = 0;  ///< elements decided by the fixed-point stage (tiny or thin elements)
   std::size_t exact_fallbacks = 0;    ///< elements whose exact coefficients were computed
   std::size_t subdivisions = 0;
   void operator+=(const JacobianStats& o) {
@@ -71,7 +82,7 @@ struct ElementBound {
   /// A rigorous lower bound of det J (rational: of W^3 det J) over the element,
   /// as a double rounded toward -infinity. For the exact path it is the exact
   /// minimum coefficient over the final subdivision rounded down; for the
-  /// filter path the lower end of the smallest coefficient enclosure.
+  /// filter paths the lower end of the smallest coefficient enclosure.
   double lower_bound = 0;
   std::size_t subdivisions = 0;
   bool exact = false;             ///< decided by exact arithmetic (not the filter)

@@ -77,7 +77,7 @@ std::string VerifyReport::summary() const {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "  elements: %zu regular, %zu irregular, %zu undecided; min det J lower bound %.6g\n"
-                "  det J filter: %zu calls, %zu certified by the double filter, %zu by the fixed-point stage, "
+                "  det J filter: %zu calls, %zu decided by the double filter, %zu by the fixed-point stage, "
                 "%zu exact fallbacks, %zu subdivisions\n",
                 regular, irregular, undecided, min_lower_bound, jacobian.filter_calls, jacobian.filter_certified,
                 jacobian.fixed_point_certified, jacobian.exact_fallbacks, jacobian.subdivisions);
