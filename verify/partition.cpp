@@ -470,7 +470,6 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
     std::vector<char> on_boundary(mesh.vertices.size(), 0);
     for (const Half& h : boundary) on_boundary[h.from] = on_boundary[h.to] = 1;
     std::vector<int> wraps(mesh.vertices.size(), 0);
-    const Vec2<Rational> ray(Rational(1), Rational(0));
     const std::size_t pos_a_b = bernstein_index(n, n - 1, 1), pos_a_c = bernstein_index(n, n - 1, 0);
     const std::size_t pos_b_c = bernstein_index(n, 0, n - 1), pos_b_a = bernstein_index(n, 1, n - 1);
     const std::size_t pos_c_a = bernstein_index(n, 1, 0), pos_c_b = bernstein_index(n, 0, 1);
@@ -480,10 +479,13 @@ CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, 
       for (int c = 0; c < 3; ++c) {
         const std::int64_t v = mesh.triangles[t][c];
         if (on_boundary[v]) continue;
-        const Vec2<Rational>& o = mesh.control_points[t * per + pos_corner[c]];
-        const Vec2<Rational> d1 = mesh.control_points[t * per + pos_next[c]] - o;
-        const Vec2<Rational> d2 = mesh.control_points[t * per + pos_prev[c]] - o;
-        if (sgn(cross(d1, ray)) > 0 && sgn(cross(ray, d2)) >= 0) ++wraps[v];
+        // With ray = (1, 0): cross(d1, ray) = -d1.y and cross(ray, d2) = d2.y,
+        // so the test compares y coordinates (exact comparisons, no
+        // differences of long fractions to canonicalise).
+        const Rational& oy = mesh.control_points[t * per + pos_corner[c]].y;
+        const Rational& y1 = mesh.control_points[t * per + pos_next[c]].y;  // d1 = next - o
+        const Rational& y2 = mesh.control_points[t * per + pos_prev[c]].y;  // d2 = prev - o
+        if (y1 < oy && y2 >= oy) ++wraps[v];
       }
     std::vector<char> used(mesh.vertices.size(), 0);
     for (const auto& tri : mesh.triangles) used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;

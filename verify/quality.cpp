@@ -36,14 +36,24 @@ void eval_net(const std::vector<H>& net, int n, double la, double lb, double lc,
   }
 }
 
-/// Nearest double to q (ties: either; q finite and in range).
+/// Nearest double to q (q finite and in range); a tie goes to the truncation
+/// toward zero. The rounding is core's (integers only); this only settles ties.
 double nearest_double(const Rational& q) {
+  bool exact = false;
+  const double r = bguard::nearest_double(q, &exact);  // ties to even
+  if (exact) return r;
   const double d = q.get_d();  // truncated toward zero
-  if (sgn(q) == 0 || !std::isfinite(d)) return d;
-  const double e = std::nextafter(d, sgn(q) > 0 ? std::numeric_limits<double>::infinity()
-                                                : -std::numeric_limits<double>::infinity());
-  if (!std::isfinite(e)) return d;
-  return abs(q - rational_from_double(d)) <= abs(rational_from_double(e) - q) ? d : e;
+  if (r == d || !std::isfinite(r) || !std::isfinite(d)) return std::isfinite(r) ? r : d;
+  // r is the neighbour away from zero: a tie (q the midpoint, hence dyadic) goes to d.
+  if (mpz_popcount(q.get_den_mpz_t()) != 1) return r;
+  Rational mid = rational_from_double(d) + rational_from_double(r);
+  mpq_div_2exp(mid.get_mpq_t(), mid.get_mpq_t(), 1);
+  return q == mid ? d : r;
+}
+
+/// exact_double(q, out), with the quick rejection of non-dyadic q.
+bool is_double(const Rational& q, double* out) {
+  return mpz_popcount(q.get_den_mpz_t()) == 1 && exact_double(q, out);
 }
 
 }  // namespace
@@ -59,11 +69,11 @@ ElementQuality element_quality(const Mesh<Rational>& mesh, std::size_t t, Elemen
   for (std::size_t i = 0; i < per; ++i) {
     const auto& p = mesh.control_points[t * per + i];
     double x, y, w = 1;
-    all_double &= exact_double(p.x, &x) & exact_double(p.y, &y);
+    all_double &= is_double(p.x, &x) & is_double(p.y, &y);
     x = p.x.get_d();
     y = p.y.get_d();
     if (rational) {
-      all_double &= exact_double(mesh.weights[t * per + i], &w);
+      all_double &= is_double(mesh.weights[t * per + i], &w);
       w = mesh.weights[t * per + i].get_d();
     }
     net[i] = {w * x, w * y, w};
