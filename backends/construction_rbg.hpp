@@ -380,10 +380,19 @@ struct RbgConstruction {
     auto sec33 = place_sec33(f, p, ctx);
     if constexpr (Id != ConstructionId::rbg) {
       const FT w0 = B::norm(f.p.front() - f.p.back());
-      if (auto row = rbg::place_appendix<B>(f, FT(ctx.mu * (w0 * w0 / p.w_hat)), Id == ConstructionId::rbg_visibility)) {
+      const FT delta = ctx.mu * (w0 * w0 / p.w_hat);
+      const bool vis = Id == ConstructionId::rbg_visibility;
+      auto row = std::is_same_v<B, ExactBackend> ? rbg::place_appendix<B>(f, delta, vis)
+                                                 : rbg::place_appendix_exactly<B>(f, delta, vis);
+      if (row) {
         const V& n = f.axis.n;
-        if (!sec33 || B::compare(dot(n, row->tip), dot(n, sec33->tip)) < 0)
-          return Placement{row->tip, std::move(row->q), row->d};
+        Placement pl{row->tip, std::move(row->q), row->d};
+        // A rounding backend keeps App. A's rounded net only if it still
+        // meets the premise of Theorem 1 (its q_i can lie within rounding of
+        // a narrow trimmed segment's ends); Sec. 3.3's is admissible too.
+        if ((!sec33 || B::compare(dot(n, pl.tip), dot(n, sec33->tip)) < 0) &&
+            (std::is_same_v<B, ExactBackend> || net_meets_premise(f, pl)))
+          return pl;
       }
       if (sec33 && f.p.size() > 2 && ctx.sec33_placements) ++*ctx.sec33_placements;
     }
@@ -464,6 +473,24 @@ struct RbgConstruction {
     return B::is_finite(p.height);
   }
 
+  /// The net of a placement and its weights (Theorem 1 conditions 1 and 2:
+  /// row 0 carries the curve's weights, every other weight is 1); false if
+  /// its lines are parallel (rounding only).
+  static bool build_net(const rbg::SideFrame<B>& f, const Placement& pl, V* net, std::vector<FT>& weights) {
+    const int n = int(f.p.size()) - 1;
+    if (!complete_curved_net<B>(f.p, pl.tip, pl.rows ? *pl.rows : f.axis.d, pl.q, net)) return false;
+    weights.assign(triangle_point_count(n), FT(1));
+    for (int j = 0; j <= n; ++j) weights[bernstein_index(n, n - j, j)] = f.w[std::size_t(j)];
+    return true;
+  }
+
+  static bool net_meets_premise(const rbg::SideFrame<B>& f, const Placement& pl) {
+    const int n = int(f.p.size()) - 1;
+    std::vector<V> net(triangle_point_count(n));
+    std::vector<FT> w;
+    return build_net(f, pl, net.data(), w) && rbg::satisfies_rbg_premise<B>(net.data(), w.data(), n, f.o);
+  }
+
   static std::string element(const Piece<B>& p, int side, const Context& ctx, V* net, FT* weights, bool self_check) {
     const auto f = frame(p, side, ctx);
     if (!f) return "is not guardable (RBG Def. 5) on this side";
@@ -471,12 +498,9 @@ struct RbgConstruction {
     if (!pl) return "has a degenerate construction (the region of the second row is empty or the tip not above it: "
                     "possible only through rounding)";
     const int n = int(f->p.size()) - 1;
-    if (!complete_curved_net<B>(f->p, pl->tip, pl->rows ? *pl->rows : f->axis.d, pl->q, net))
+    std::vector<FT> local;
+    if (!build_net(*f, *pl, net, local))
       return "has a degenerate construction (parallel lines: possible only through rounding)";
-    // Theorem 1 conditions 1 and 2: row 0 carries the curve's weights, every other weight is 1.
-    const std::size_t m = triangle_point_count(n);
-    std::vector<FT> local(m, FT(1));
-    for (int j = 0; j <= n; ++j) local[bernstein_index(n, n - j, j)] = f->w[std::size_t(j)];
     if (weights) std::copy(local.begin(), local.end(), weights);
     if (self_check && !rbg::satisfies_rbg_premise<B>(net, local.data(), n, f->o))
       return "violates the premise of RBG Theorem 1 (Lemma 4 sectors or Lemma 6 net orientation; numerical degeneracy)";

@@ -66,6 +66,7 @@
 #include <vector>
 
 #include "backends/backend_concept.hpp"
+#include "backends/exact_backend.hpp"
 #include "core/bezier.hpp"
 #include "core/vec2.hpp"
 
@@ -358,6 +359,41 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
     best_level = level;
   }
   return best;
+}
+
+/// The exact copy of a side frame's inputs to place_appendix().
+struct ExactFrame {
+  Poly<Rational> p, aux;
+  Vec2<Rational> vp, vm, avp, avm;
+  struct {
+    Vec2<Rational> d, n;
+  } axis;
+};
+
+/// place_appendix() for a backend that rounds: computed exactly from the
+/// frame's numbers, then rounded to B (as lowest_point_of() does for
+/// Sec. 3.3). In doubles the kernel bounds, their crossings and the tip
+/// accumulate errors that push q_i onto or past the cones' boundaries (the
+/// self-check then fails: 14-75 % of the float runs on polynomial A-D);
+/// exactly, every q_i is inside by a margin of order delta, which one
+/// rounding of the result keeps.
+template <Backend B, class Frame>
+std::optional<SecondRow<B>> place_appendix_exactly(const Frame& f, const typename B::FT& delta, bool visibility) {
+  using V = Vec2<typename B::FT>;
+  auto ex = [](const V& v) { return Vec2<Rational>{B::to_rational(v.x), B::to_rational(v.y)}; };
+  auto back = [](const Vec2<Rational>& v) { return V{B::from_rational(v.x), B::from_rational(v.y)}; };
+  ExactFrame e;
+  for (const auto& x : f.p) e.p.push_back(ex(x));
+  for (const auto& x : f.aux) e.aux.push_back(ex(x));
+  e.vp = ex(f.vp), e.vm = ex(f.vm), e.avp = ex(f.avp), e.avm = ex(f.avm);
+  e.axis.d = ex(f.axis.d), e.axis.n = ex(f.axis.n);
+  const auto row = place_appendix<ExactBackend>(e, B::to_rational(delta), visibility);
+  if (!row) return std::nullopt;
+  SecondRow<B> r;
+  r.tip = back(row->tip);
+  r.d = back(row->d);
+  for (const auto& q : row->q) r.q.push_back(back(q));
+  return r;
 }
 
 }  // namespace bguard::rbg

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "backends/construction_rbg.hpp"
+#include "tests/backends/piece_fixtures.hpp"
 #include "backends/pipeline.hpp"
 #include "core/curve_io.hpp"
 #include "datasets_gen/named.hpp"
@@ -172,14 +173,6 @@ TYPED_TEST(ConstructionTest, Fig3CornersNeedFewStep2Bisections) {
   }
 }
 
-/// The left-guarded piece (closed mode) of a polynomial curve, w_hat its width.
-Piece<ExactBackend> left_piece(Poly<Rational> c) {
-  Piece<ExactBackend> p;
-  p.c = std::move(c);
-  p.guard_right = false;
-  p.w_hat = ExactBackend::norm(p.c.front() - p.c.back());
-  return p;
-}
 
 TEST(RbgTip, EndpointLowestPointStillGivesVanishingInnerAngles) {
   // RBG Lemma 7 on the two fig3 corners whose region R has its lowest point

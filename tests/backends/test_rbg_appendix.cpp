@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "backends/construction_rbg.hpp"
+#include "tests/backends/piece_fixtures.hpp"
 #include "backends/curve_axis.hpp"
 #include "backends/pipeline.hpp"
 #include "core/rational_bezier.hpp"
@@ -19,13 +20,6 @@ using Q = Rational;
 using Conepair = RbgConstruction<B, ConstructionId::rbg_conepair>;
 using Visibility = RbgConstruction<B, ConstructionId::rbg_visibility>;
 
-Piece<B> left_piece(Poly<Q> c) {
-  Piece<B> p;
-  p.c = std::move(c);
-  p.guard_right = false;
-  p.w_hat = B::norm(p.c.front() - p.c.back());
-  return p;
-}
 
 /// "(x, y)" exactly, for readable comparisons.
 std::string str(const Vec2<Q>& v) { return "(" + rational_to_string(v.x) + ", " + rational_to_string(v.y) + ")"; }

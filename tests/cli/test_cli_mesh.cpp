@@ -40,15 +40,19 @@ class MeshCli : public ::testing::Test {
     std::ofstream(p) << text;
     return p.string();
   }
-  /// Runs `bguard mesh` on `text` with both backends; expects `code`, a message
+  /// Runs `bguard mesh` on `text` with both backends (and each of
+  /// `constructions`, "" = the default); expects `code`, a message
   /// containing every string of `needles`, and no output file.
   void expect_rejected(const std::string& name, const std::string& text, int code,
-                       std::initializer_list<std::string> needles) {
+                       std::initializer_list<std::string> needles,
+                       std::initializer_list<std::string> constructions = {""}) {
     const std::string in = write(name, text);
+    for (const std::string& construction : constructions)
     for (const char* backend : {"exact", "float"}) {
-      SCOPED_TRACE(std::string(name) + " / " + backend);
+      SCOPED_TRACE(std::string(name) + " / " + backend + " / " + construction);
       const fs::path out = dir / (name + "." + backend + ".mesh.json");
-      const CliRun r = run("mesh " + in + " -o " + out.string() + " --backend " + backend);
+      const CliRun r = run("mesh " + in + " -o " + out.string() + " --backend " + backend +
+                           (construction.empty() ? "" : " --construction " + construction));
       EXPECT_EQ(r.code, code) << r.output;
       EXPECT_NE(r.output.find(in), std::string::npos) << "message names the file: " << r.output;
       for (const auto& n : needles) EXPECT_NE(r.output.find(n), std::string::npos) << "expected '" << n << "' in: " << r.output;
@@ -60,6 +64,7 @@ class MeshCli : public ::testing::Test {
 };
 
 constexpr int kInvalidInput = 3, kIo = 5, kUsage = 2;
+const std::initializer_list<std::string> kRbgConstructions = {"rbg", "rbg-conepair", "rbg-visibility"};
 
 TEST_F(MeshCli, MalformedJson) { expect_rejected("malformed.json", "[{\"type\": ", kInvalidInput, {"malformed JSON"}); }
 
@@ -151,12 +156,18 @@ TEST_F(MeshCli, BadRationalInputIsRefusedNamingTheCurve) {
                         Case{"inf", "[1, \"inf\", 1]", "arc"}}) {
     const std::string text = std::string(R"([{"type": "RationalBezier", "poles": [[0, 0], [1, 1], [2, 0]], "weights": )") +
                              c.weights + R"(, "curve_id": "arc"}])";
-    expect_rejected(std::string(c.name) + ".json", text, kInvalidInput, {"arc", c.want});
+    expect_rejected(std::string(c.name) + ".json", text, kInvalidInput, {"arc", c.want}, kRbgConstructions);
   }
   // An irregular rational curve (coincident poles at its start) is refused by the Sec. 3.1 checks.
   expect_rejected("irregular.json",
                   R"([{"type": "RationalBezier", "poles": [[0, 0], [0, 0], [2, 0]], "weights": [1, 3, 1], "curve_id": "arc"}])",
-                  kInvalidInput, {"arc"});
+                  kInvalidInput, {"curve 0 (id \"arc\")", "irregular"}, kRbgConstructions);
+  // Two rational arcs leaving a shared point in the same direction: a
+  // zero-angle corner (RBG Sec. 4, input assumption 3), named with both curves.
+  expect_rejected("zero_angle_rational.json",
+                  R"([{"type": "RationalBezier", "poles": [[0, 0], [1, 0], [2, 1]], "weights": [1, 2, 1], "curve_id": "a"},
+                      {"type": "RationalBezier", "poles": [[0, 0], [2, 0], [3, -1]], "weights": [1, "1/3", 1], "curve_id": "b"}])",
+                  kInvalidInput, {"curve 0 (id \"a\")", "curve 1 (id \"b\")", "angle"}, kRbgConstructions);
 }
 
 TEST_F(MeshCli, ConstructionAndOPointAreValidated) {

@@ -1,0 +1,20 @@
+// Hand-made pieces for construction tests.
+#pragma once
+
+#include <utility>
+
+#include "backends/exact_backend.hpp"
+#include "backends/piece.hpp"
+
+namespace bguard::test {
+
+/// The left-guarded piece (closed mode) of a polynomial curve, w_hat its width.
+inline Piece<ExactBackend> left_piece(Poly<Rational> c) {
+  Piece<ExactBackend> p;
+  p.c = std::move(c);
+  p.guard_right = false;
+  p.w_hat = ExactBackend::norm(p.c.front() - p.c.back());
+  return p;
+}
+
+}  // namespace bguard::test
