@@ -5,8 +5,8 @@
 // weights, the envelope) is the rbg construction's (construction_rbg.hpp).
 //
 // Everything happens on lines L(t) parallel to d. A point is written in the
-// frame x = p_0 + s d + t n (d the chord direction when the piece is guardable
-// with respect to it, else the side frame's axis: line_frame()),
+// frame x = p_0 + s d + t n (d the chord direction, n its ccw normal: App. A
+// is used when the piece is guardable with respect to the chord, line_frame()),
 // so L(t) is {t = const} and every region bound becomes a linear function
 // s = a + b t (a `Bound`): a closed half-plane cross(u, x - a) >= 0 is
 // alpha + beta s + gamma t >= 0, a left bound if beta > 0, a right bound if
@@ -235,25 +235,27 @@ struct SecondRow {
   Vec2<typename B::FT> d;  ///< the rows' direction (L's)
 };
 
-/// The direction of the lines L: the chord's (1-norm unit) when the piece is
-/// guardable with respect to it (RBG Def. 5: every control and auxiliary
-/// control vector has a positive component along it), else the side frame's
-/// axis. Along the chord, p_n lies on L(0) like p_0, as in the paper's
-/// figures; along a tilted axis L must also clear p_n, which lifts t_min to
-/// where the cones of nearly straight pieces (apex angles near pi) make k_0
-/// and k_{n-1} overlap, and App. A's outer placement has no valid level.
+/// The direction of the lines L: the chord's (1-norm unit), when the piece
+/// is guardable with respect to it (RBG Def. 5: every control and auxiliary
+/// control vector has a positive component along it); else nullopt and the
+/// caller uses Sec. 3.3. The chord is a positive sum of the control vectors
+/// and of the auxiliary ones (w_0 = w_n = 1), so it lies inside both vector
+/// cones, as Theorem 1's definition of v+, v- relative to d presumes, and p_n
+/// lies on L(0) like p_0, as in the paper's figures. (With the side frame's
+/// axis instead, which can lie outside the cone of the control vectors,
+/// 3 of 100 rational A instances got an element the verifier certifies
+/// irregular although its net passed the Theorem 1 self-check; see
+/// docs/design.md.)
 template <Backend B, class Frame>
-LineFrame<B> line_frame(const Frame& f) {
+std::optional<LineFrame<B>> line_frame(const Frame& f) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
   const V c = f.p.back() - f.p.front();
-  bool chord = true;
   for (const Poly<FT>* pts : {&f.p, &f.aux})
-    for (std::size_t i = 0; chord && i + 1 < pts->size(); ++i)
-      chord = B::sign_dot(c, (*pts)[i + 1] - (*pts)[i]) > 0;
-  const V d = chord ? V(c / B::norm(c)) : f.axis.d;
-  const V n = chord ? perp(d) : f.axis.n;
-  return {f.p.front(), d, n, cross(d, n)};
+    for (std::size_t i = 0; i + 1 < pts->size(); ++i)
+      if (B::sign_dot(c, (*pts)[i + 1] - (*pts)[i]) <= 0) return std::nullopt;
+  const V d = c / B::norm(c);
+  return LineFrame<B>{f.p.front(), d, perp(d), cross(d, perp(d))};
 }
 
 /// The App. A placement (header comment) for one side, or nullopt when no
@@ -265,8 +267,10 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
   using V = Vec2<FT>;
   const std::size_t n = f.p.size() - 1;
   if (n < 2) return std::nullopt;
-  const LineFrame<B> fr = line_frame<B>(f);
-  if (B::compare(fr.det, FT(0)) <= 0) return std::nullopt;
+  const auto frame = line_frame<B>(f);
+  if (!frame || B::compare(frame->det, FT(0)) <= 0) return std::nullopt;
+  const LineFrame<B>& fr = *frame;
+
 
   // The regions' slabs, i = 0 .. n-1.
   std::vector<Slab<FT>> own(n);

@@ -8,6 +8,7 @@
 #include "backends/curve_axis.hpp"
 #include "backends/pipeline.hpp"
 #include "core/rational_bezier.hpp"
+#include "datasets_gen/datasets.hpp"
 #include "datasets_gen/named.hpp"
 #include "verify/verify_mesh.hpp"
 
@@ -183,6 +184,28 @@ TEST(RbgAppendix, SharpCornersOfTheGearNeedNoMoreBisectionsThanRbg) {
     vo.quality = false;
     vo.conformance = verify::ConformanceMode::rounded;
     EXPECT_TRUE(verify::verify_mesh(exact_copy(r.mesh), inst.set, vo).certified());
+  }
+}
+
+TEST(RbgAppendix, RationalAInstancesWithAxisFramedSidesAreCertified) {
+  // gen A --rational --seed 1, instances 2, 51, 53: with L along the side
+  // frame's axis (not the chord) each got one element the verifier certified
+  // irregular (rbg_appendix_placement.hpp, line_frame()); App. A now keeps to
+  // the chord frame and these are certified on both backends.
+  gen::GenParams gp;
+  gp.dataset = "A";
+  gp.count = 54;
+  gp.rational = true;
+  ASSERT_EQ(gen::validate(gp), "");
+  for (std::size_t index : {2u, 51u, 53u}) {
+    const auto inst = gen::generate_instance(gp, index);
+    SCOPED_TRACE(inst.name);
+    const auto r = mesh<B>(inst.set, ConstructionId::rbg_conepair);
+    ASSERT_TRUE(r.ok) << r.reason;
+    verify::VerifyOptions vo;
+    vo.quality = false;
+    const auto rep = verify::verify_mesh(r.mesh, inst.set, vo);
+    EXPECT_TRUE(rep.certified()) << rep.summary();
   }
 }
 
