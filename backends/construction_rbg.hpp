@@ -459,8 +459,19 @@ struct RbgConstruction {
         have_normal = true;
       }
       // The element's height over its curve, along its normal (Sec. 4 step 2:
-      // bisect the curve with the tallest element).
-      p.height = p.height + dot(f->axis.n, pl->tip - f->p.front());
+      // bisect the curve with the tallest element). App. A's tips are placed
+      // in the chord's frame, where the axis normal can see a tip below p_0
+      // (a negative height: the piece is never the one bisected, its
+      // neighbour is, without end: rbg-visibility on rational D_0069); their
+      // height is the tip's distance from the chord line (1-norm units).
+      if constexpr (Id == ConstructionId::rbg) {
+        p.height = p.height + dot(f->axis.n, pl->tip - f->p.front());
+      } else {
+        const V chord = f->p.back() - f->p.front();
+        FT h = cross(chord, pl->tip - f->p.front()) / B::norm(chord);
+        if (B::compare(h, FT(0)) < 0) h = -h;
+        p.height = p.height + h;
+      }
       pts.push_back(pl->tip);
     }
     if (!have_normal) {  // neither side guarded (not produced by the pipeline)

@@ -32,7 +32,11 @@
 // without end (1870 bisections instead of rbg's 14 on the RBG gear). So at
 // b = 0, q_0 lies on L at half of min(r_0(delta), l_{n-1}(0)): strictly inside
 // k_0, left of q_{n-1}, and at an inner angle that converges to 0 (both
-// terms are O(w) while delta is O(w^2)). The tip is where the lines p_0 q_0
+// terms are O(w) while delta is O(w^2)). The same holds at p_n when
+// l_{n-1}(0) is p_n itself, which the visibility cone of the last control
+// segment gives (its bounding line is that segment's, through p_n): q_{n-1}
+// then lies halfway from p_n's abscissa towards max(l_{n-1}(delta), q_0) (rbg-
+// visibility needed 29853 step-2 bisections, then failed, on rational D_0069). The tip is where the lines p_0 q_0
 // and p_n q_{n-1} meet; q_i <- 1/2 (max(q_{i-1}, l_i) + min(q_{n-1}, r_i)) at L's
 // level (App. A).
 // The candidates for b are t_min, the kinks of r_0 and l_{n-1} above t_min,
@@ -324,14 +328,24 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
   std::vector<FT> s(n);
   for (const FT& b : cand) {
     const FT tl = b + delta;
-    const FT s1 = *extreme_at<B>(left1, b, true);
+    FT s1 = *extreme_at<B>(left1, b, true);
     FT s0 = *extreme_at<B>(right0, b, false);
     // At p_0's own level r_0 is p_0 (the apex of region 0): q_0 moves along
-    // L towards the right end of k_0 instead (header).
+    // L towards the right end of k_0 instead (header). Likewise q_{n-1} when
+    // l_{n-1} passes through p_n (a visibility cone's control-segment line
+    // does), towards the left end of k_{n-1}.
     if (B::compare(b, FT(0)) == 0) {
-      s0 = *extreme_at<B>(right0, tl, false);
-      if (B::compare(s1, s0) < 0) s0 = s1;
-      s0 = s0 / FT(2);
+      const FT s1_base = s1;
+      if (B::compare(s0, FT(0)) == 0) {
+        s0 = *extreme_at<B>(right0, tl, false);
+        if (B::compare(s1_base, s0) < 0) s0 = s1_base;
+        s0 = s0 / FT(2);
+      }
+      if (B::compare(tn, FT(0)) == 0 && B::compare(s1_base, sn) == 0) {
+        FT gap = sn - *extreme_at<B>(left1, tl, true);
+        if (B::compare(sn - s0, gap) < 0) gap = sn - s0;
+        s1 = sn - gap / FT(2);
+      }
     }
     if (B::compare(s0, s1) >= 0) continue;
     // Tip: lambda (s0, tl) = (sn, tn) + mu (s1 - sn, tl - tn), lambda, mu > 1.

@@ -98,8 +98,15 @@ TEST(RbgAppendix, Fig7ElementsAreNeverTallerThanSec33AndSometimesLess) {
         ASSERT_TRUE(RbgConstruction<B>::make_guarded(a, ctx));
         const bool ok = k == 0 ? Conepair::make_guarded(x, ctx) : Visibility::make_guarded(x, ctx);
         ASSERT_TRUE(ok);
-        EXPECT_LE(x.height, a.height);
-        if (x.height < a.height) ++lower[k];
+        // Tip levels along each side's axis normal (what place() compares).
+        for (int side = 0; side < 2; ++side) {
+          const auto f = RbgConstruction<B>::frame(base, side, ctx);
+          ASSERT_TRUE(f);
+          const Q level_a = dot(f->axis.n, a.tip[std::size_t(side)]);
+          const Q level_x = dot(f->axis.n, x.tip[std::size_t(side)]);
+          EXPECT_LE(level_x, level_a);
+          if (level_x < level_a) ++lower[k];
+        }
         const int n = int(base.c.size()) - 1;
         std::vector<Vec2<Q>> net(triangle_point_count(n));
         std::vector<Q> w(net.size());
@@ -207,6 +214,27 @@ TEST(RbgAppendix, RationalAInstancesWithAxisFramedSidesAreCertified) {
     const auto rep = verify::verify_mesh(r.mesh, inst.set, vo);
     EXPECT_TRUE(rep.certified()) << rep.summary();
   }
+}
+
+TEST(RbgAppendix, HeightsAreChordDistancesSoTheTallerPieceIsBisected) {
+  // gen D --rational --seed 1, instance 69: with the tip's level along the
+  // side axis as its height, an App. A tip below p_0 in that direction gave a
+  // piece of curve 53 a negative height; step (2) bisected its neighbour on
+  // curve 38 instead, 29853 times, until the float backend's resolution
+  // (rbg needs 49; the exact run timed out after 600 s).
+  gen::GenParams gp;
+  gp.dataset = "D";
+  gp.count = 70;
+  gp.rational = true;
+  ASSERT_EQ(gen::validate(gp), "");
+  const auto inst = gen::generate_instance(gp, 69);
+  const auto r = mesh<FloatBackend>(inst.set, ConstructionId::rbg_visibility);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_LT(r.stats.count("step2", "bisections"), 100u);
+  verify::VerifyOptions vo;
+  vo.quality = false;
+  vo.conformance = verify::ConformanceMode::rounded;
+  EXPECT_TRUE(verify::verify_mesh(exact_copy(r.mesh), inst.set, vo).certified());
 }
 
 }  // namespace
