@@ -169,6 +169,27 @@ TEST(RbgAppendix, VisibilityConesSeeTheirSegmentAndContainTheBlueCones) {
   }
 }
 
+/// Instance `index` of `bguard gen DATASET --rational --seed 1 --count count`.
+gen::Instance rational_instance(const char* dataset, std::size_t count, std::size_t index) {
+  gen::GenParams gp;
+  gp.dataset = dataset;
+  gp.count = count;
+  gp.rational = true;
+  EXPECT_EQ(gen::validate(gp), "");
+  return gen::generate_instance(gp, index);
+}
+
+/// The verifier's verdict: exact conformance for exact meshes, rounded for doubles.
+template <class FT>
+bool certified(const PipelineResult<FT>& r, const CurveSet& set) {
+  verify::VerifyOptions vo;
+  vo.quality = false;
+  if (!std::is_same_v<FT, Rational>) vo.conformance = verify::ConformanceMode::rounded;
+  const auto rep = verify::verify_mesh(exact_copy(r.mesh), set, vo);
+  EXPECT_TRUE(rep.certified()) << rep.summary();
+  return rep.certified();
+}
+
 template <class Backend>
 PipelineResult<typename Backend::FT> mesh(const CurveSet& set, ConstructionId c) {
   PipelineOptions opt;
@@ -187,10 +208,7 @@ TEST(RbgAppendix, SharpCornersOfTheGearNeedNoMoreBisectionsThanRbg) {
     const auto r = mesh<FloatBackend>(inst.set, c);
     ASSERT_TRUE(r.ok) << r.reason;
     EXPECT_LE(r.stats.count("step2", "bisections"), base.stats.count("step2", "bisections"));
-    verify::VerifyOptions vo;
-    vo.quality = false;
-    vo.conformance = verify::ConformanceMode::rounded;
-    EXPECT_TRUE(verify::verify_mesh(exact_copy(r.mesh), inst.set, vo).certified());
+    EXPECT_TRUE(certified(r, inst.set));
   }
 }
 
@@ -199,20 +217,12 @@ TEST(RbgAppendix, RationalAInstancesWithAxisFramedSidesAreCertified) {
   // frame's axis (not the chord) each got one element the verifier certified
   // irregular (rbg_appendix_placement.hpp, line_frame()); App. A now keeps to
   // the chord frame and these are certified on both backends.
-  gen::GenParams gp;
-  gp.dataset = "A";
-  gp.count = 54;
-  gp.rational = true;
-  ASSERT_EQ(gen::validate(gp), "");
   for (std::size_t index : {2u, 51u, 53u}) {
-    const auto inst = gen::generate_instance(gp, index);
+    const auto inst = rational_instance("A", 54, index);
     SCOPED_TRACE(inst.name);
     const auto r = mesh<B>(inst.set, ConstructionId::rbg_conepair);
     ASSERT_TRUE(r.ok) << r.reason;
-    verify::VerifyOptions vo;
-    vo.quality = false;
-    const auto rep = verify::verify_mesh(r.mesh, inst.set, vo);
-    EXPECT_TRUE(rep.certified()) << rep.summary();
+    EXPECT_TRUE(certified(r, inst.set));
   }
 }
 
@@ -222,19 +232,11 @@ TEST(RbgAppendix, HeightsAreChordDistancesSoTheTallerPieceIsBisected) {
   // piece of curve 53 a negative height; step (2) bisected its neighbour on
   // curve 38 instead, 29853 times, until the float backend's resolution
   // (rbg needs 49; the exact run timed out after 600 s).
-  gen::GenParams gp;
-  gp.dataset = "D";
-  gp.count = 70;
-  gp.rational = true;
-  ASSERT_EQ(gen::validate(gp), "");
-  const auto inst = gen::generate_instance(gp, 69);
+  const auto inst = rational_instance("D", 70, 69);
   const auto r = mesh<FloatBackend>(inst.set, ConstructionId::rbg_visibility);
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_LT(r.stats.count("step2", "bisections"), 100u);
-  verify::VerifyOptions vo;
-  vo.quality = false;
-  vo.conformance = verify::ConformanceMode::rounded;
-  EXPECT_TRUE(verify::verify_mesh(exact_copy(r.mesh), inst.set, vo).certified());
+  EXPECT_TRUE(certified(r, inst.set));
 }
 
 }  // namespace
