@@ -318,10 +318,36 @@ class Mesher {
     reversed_out = u > v;
     auto it = edge_points_.find(key(u, v));
     if (it == edge_points_.end()) {  // an edge between straight triangles: uniform (linear) points
-      it = edge_points_.emplace(key(u, v), linear_edge<B>(vertices_[std::min(u, v)], vertices_[std::max(u, v)], degree_))
-               .first;
+      const V& a = vertices_[std::min(u, v)];
+      const V& b = vertices_[std::max(u, v)];
+      if constexpr (std::is_same_v<FT, Rational>) {
+        PointCombination ab(&a, &b);
+        it = edge_points_.emplace(key(u, v), linear_edge_exact(ab, a, b, degree_)).first;
+        if (degree_ >= 2) den_gcds_.emplace(key(u, v), std::array<mpz_class, 2>{ab.x().pair_gcd(0, 1), ab.y().pair_gcd(0, 1)});
+      } else {
+        it = edge_points_.emplace(key(u, v), linear_edge<B>(a, b, degree_)).first;
+      }
     }
     return it->second;
+  }
+
+  /// Exact: a straight element's interior points, with the gcds of its
+  /// corners' denominators that its linear edges found reused (the same
+  /// numbers as straight_element_interior(), exact_combination.hpp).
+  void straight_interior(const std::array<std::size_t, 3>& f, V* net) {
+    if constexpr (std::is_same_v<FT, Rational>) {
+      if (degree_ < 3) return;
+      PointCombination abc(&vertices_[f[0]], &vertices_[f[1]], &vertices_[f[2]]);
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = i + 1; j < 3; ++j)
+          if (auto it = den_gcds_.find(key(f[i], f[j])); it != den_gcds_.end()) {
+            abc.x().set_pair_gcd(i, j, it->second[0]);
+            abc.y().set_pair_gcd(i, j, it->second[1]);
+          }
+      straight_element_interior_exact(abc, degree_, net);
+    } else {
+      straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], degree_, net);
+    }
   }
 
   // --- step (4)
@@ -381,7 +407,7 @@ class Mesher {
           net[bernstein_index(n, i, j)] = v;
         }
       }
-      straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], n, net);
+      straight_interior(f, net);
       if (self_check_ && !satisfies_prop39<B>(net, n))
         return fail(Step::straight_elements, "straight triangle " + std::to_string(s) +
                                                  " violates the Prop. 3.9 premise (numerical degeneracy)");
@@ -457,6 +483,7 @@ class Mesher {
   std::vector<GuardTri> guards_;
   std::set<std::pair<std::size_t, std::size_t>> guard_edges_;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<V>> edge_points_;
+  std::map<std::pair<std::size_t, std::size_t>, std::array<mpz_class, 2>> den_gcds_;  ///< exact: per linear edge, its ends' denominator gcds (x, y)
   std::vector<std::array<std::size_t, 3>> straight_;
   std::array<V, 2> rect_{};
   std::vector<V> curved_nets_, straight_nets_;

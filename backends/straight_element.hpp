@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "backends/backend_concept.hpp"
+#include "backends/exact_combination.hpp"
 #include "core/mesh.hpp"
 
 namespace bguard {
@@ -28,6 +29,33 @@ Vec2<typename B::FT> linear_point(const Vec2<typename B::FT>& a, const Vec2<type
           FT(a.y + FT(fi * FT(b.y - a.y) + fj * FT(c.y - a.y)) / fn)};
 }
 
+/// Exact: the uniform points ((n - t) a + t b) / n of the edge a -> b from a
+/// combination of (a, b), and the interior points (k a + i b + j c) / n of a
+/// straight element from a combination of (a, b, c) (exact_combination.hpp;
+/// the pipeline shares the pairs' gcds between an edge and its triangles).
+inline std::vector<Vec2<Rational>> linear_edge_exact(const PointCombination& ab, const Vec2<Rational>& a,
+                                                     const Vec2<Rational>& b, int n) {
+  std::vector<Vec2<Rational>> pts(std::size_t(n) + 1);
+  pts.front() = a;
+  pts.back() = b;
+  if (n < 2) return pts;
+  const unsigned long un = static_cast<unsigned long>(n);
+  std::vector<std::array<unsigned long, 3>> c;
+  for (unsigned long t = 1; t < un; ++t) c.push_back({un - t, t, 0});
+  ab.many(c.data(), c.size(), un, pts.data() + 1);
+  return pts;
+}
+inline void straight_element_interior_exact(const PointCombination& abc, int n, Vec2<Rational>* net) {
+  if (n < 3) return;
+  const unsigned long un = static_cast<unsigned long>(n);
+  std::vector<std::array<unsigned long, 3>> c;
+  for (unsigned long i = 1; i < un; ++i)
+    for (unsigned long j = 1; i + j < un; ++j) c.push_back({un - i - j, i, j});
+  std::vector<Vec2<Rational>> v(c.size());
+  abc.many(c.data(), c.size(), un, v.data());
+  for (std::size_t t = 0; t < c.size(); ++t) net[bernstein_index(n, int(c[t][0]), int(c[t][1]))] = std::move(v[t]);
+}
+
 /// Uniform control points of the straight edge a -> b (n+1 points); the end
 /// points are a and b themselves, not recomputed.
 template <Backend B>
@@ -38,8 +66,7 @@ std::vector<Vec2<typename B::FT>> linear_edge(const Vec2<typename B::FT>& a, con
   if constexpr (std::is_same_v<typename B::FT, double>) {
     for (int t = 1; t < n; ++t) pts.push_back(linear_point<B>(a, b, a, n, t, 0));
   } else {
-    const Vec2<typename B::FT> step = (b - a) / typename B::FT(n);
-    for (int t = 1; t < n; ++t) pts.push_back(pts.back() + step);
+    return linear_edge_exact(PointCombination(&a, &b), a, b, n);  // ((n - t) a + t b) / n
   }
   pts.push_back(b);
   return pts;
@@ -58,15 +85,7 @@ void straight_element_interior(const Vec2<typename B::FT>& a, const Vec2<typenam
       for (int j = 1; i + j < n; ++j)  // paper j toward c, k = n-i-j > 0
         net[bernstein_index(n, n - i - j, i)] = linear_point<B>(a, b, c, n, i, j);
   } else {
-    // Exact: the same points, from the two steps (b-a)/n and (c-a)/n.
-    const Vec2<FT> u = (b - a) / FT(n), v = (c - a) / FT(n);
-    for (int i = 1; i < n; ++i) {
-      Vec2<FT> row = a + FT(i) * u;
-      for (int j = 1; i + j < n; ++j) {
-        row += v;
-        net[bernstein_index(n, n - i - j, i)] = row;
-      }
-    }
+    straight_element_interior_exact(PointCombination(&a, &b, &c), n, net);  // (k a + i b + j c) / n
   }
 }
 
