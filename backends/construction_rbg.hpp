@@ -45,6 +45,8 @@
 #include "backends/construction.hpp"
 #include "backends/curved_element.hpp"
 #include "backends/exact_backend.hpp"
+#include "backends/exact_combination.hpp"
+#include "backends/exact_intervals.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/rbg_appendix_placement.hpp"
 
@@ -122,8 +124,13 @@ std::optional<SideFrame<B>> side_frame(Poly<typename B::FT> p, std::vector<typen
 template <Backend B>
 Vec2<typename B::FT> binding_apex(const Vec2<typename B::FT>& u, const Poly<typename B::FT>& pts, std::size_t count) {
   std::size_t best = 0;
-  for (std::size_t i = 1; i < count; ++i)
-    if (B::sign_cross(u, pts[i] - pts[best]) > 0) best = i;
+  for (std::size_t i = 1; i < count; ++i) {
+    // cross(u, a - b) = -((a - b) x u); exact numbers need not construct a - b.
+    int sg;
+    if constexpr (std::is_same_v<B, ExactBackend>) sg = -ExactBackend::sign_cross_diff(pts[i], pts[best], u);
+    else sg = B::sign_cross(u, pts[i] - pts[best]);
+    if (sg > 0) best = i;
+  }
   return pts[best];
 }
 
@@ -228,6 +235,130 @@ inline std::optional<Vec2<Rational>> tip_base(const std::vector<HalfPlane<Ration
   return lowest_point_on_line(hs, up, *x + ((to - level) / dot(d, d)) * d);
 }
 
+/// lowest_point() with an interval filter: the same point (the first
+/// lowest among the vertices where every half-plane holds), with the vertices
+/// enclosed in intervals and constructed exactly only where the intervals do
+/// not decide (and for the result). A vertex lies exactly on its own two
+/// boundary lines, so only the other half-planes are tested.
+inline std::optional<Vec2<Rational>> lowest_point_filtered(const std::vector<HalfPlane<Rational>>& hs,
+                                                           const Vec2<Rational>& up) {
+  using namespace exact_iv;
+  using V = Vec2<Rational>;
+  const std::size_t m = hs.size();
+  std::vector<IvVec> U(m), A(m);
+  for (std::size_t k = 0; k < m; ++k) U[k] = enclose(hs[k].u), A[k] = enclose(hs[k].a);
+  const IvVec UP = enclose(up);
+  struct Vertex {
+    std::size_t i, j;
+    Iv h;                    // up . x, enclosed
+    std::optional<V> x;      // exact, when constructed
+    std::optional<Rational> hx;
+  };
+  auto exact_x = [&](Vertex& v) -> const V& {
+    if (!v.x) v.x = *intersect_lines<ExactBackend>(hs[v.i].a, hs[v.i].u, hs[v.j].a, hs[v.j].u);
+    return *v.x;
+  };
+  auto exact_h = [&](Vertex& v) -> const Rational& {
+    if (!v.hx) v.hx = dot(up, exact_x(v));
+    return *v.hx;
+  };
+  std::optional<Vertex> best;
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j) {
+      if (ExactBackend::sign_cross(hs[i].u, hs[j].u) == 0) continue;  // parallel: intersect_lines() has none
+      Vertex v{i, j, Iv(0), std::nullopt, std::nullopt};
+      IvVec X;
+      {
+        Protect guard;
+        const Iv s = cross(A[j] - A[i], U[j]) / cross(U[i], U[j]);
+        X = A[i] + s * U[i];
+        v.h = dot(UP, X);
+      }
+      bool inside = true;
+      for (std::size_t k = 0; k < m && inside; ++k) {
+        if (k == i || k == j) continue;
+        int sg;
+        {
+          Protect guard;
+          sg = certain_sign(cross(U[k], X - A[k]));
+        }
+        if (sg == 2) sg = sgn(cross(hs[k].u, exact_x(v) - hs[k].a));
+        inside = sg >= 0;
+      }
+      if (!inside) continue;
+      if (!best) {
+        best = std::move(v);
+        continue;
+      }
+      int order = certain_order(v.h, best->h);
+      if (order == 0) order = cmp(exact_h(v), exact_h(*best)) < 0 ? -1 : 1;
+      if (order < 0) best = std::move(v);
+    }
+  if (!best) return lowest_point(hs, up);  // no vertex: lowest_point()'s parallel case
+  return exact_x(*best);
+}
+
+/// tip_base() with interval filters: the same point. The slab tests are
+/// decided on intervals where they can be; a point on a slab line is found
+/// as that line's crossing with the binding half-plane's boundary (when d is
+/// perpendicular to `up`, as for the side frame's axis and normal, the line
+/// through b in direction `up` of lowest_point_on_line() is the slab line).
+inline std::optional<Vec2<Rational>> tip_base_filtered(const std::vector<HalfPlane<Rational>>& hs,
+                                                       const Poly<Rational>& c, const Vec2<Rational>& d,
+                                                       const Vec2<Rational>& up) {
+  using namespace exact_iv;
+  using V = Vec2<Rational>;
+  const auto x = lowest_point_filtered(hs, up);
+  if (!x) return std::nullopt;
+  const std::size_t n = c.size() - 1;
+  const IvVec D = enclose(d), X = enclose(*x);
+  int below, above;  // level < lo, level > hi
+  {
+    Protect guard;
+    const Iv level = dot(D, X);
+    below = certain_order(level, dot(D, enclose(c[0]) + enclose(c[1])) / 2);
+    above = certain_order(level, dot(D, enclose(c[n - 1]) + enclose(c[n])) / 2);
+  }
+  std::optional<Rational> level_e;
+  auto level = [&]() -> const Rational& {
+    if (!level_e) level_e = dot(d, *x);
+    return *level_e;
+  };
+  auto slab = [&](std::size_t a) { return Rational(dot(d, c[a] + c[a + 1]) / 2); };
+  if (below == 0) below = cmp(level(), slab(0)) < 0 ? -1 : 1;
+  if (below > 0 && above == 0) above = cmp(level(), slab(n - 1)) > 0 ? 1 : -1;
+  if (below > 0 && above <= 0) return x;
+  const Rational to = slab(below < 0 ? 0 : n - 1);
+  if (sgn(dot(d, up)) != 0) return lowest_point_on_line(hs, up, *x + ((to - level()) / dot(d, d)) * d);
+  // On the slab line {d.y = to}: y_h = a + r u with r = (to - d.a) / (d.u) for each
+  // half-plane h = (u, a); the binding one is the highest in `up`.
+  for (const auto& h : hs)
+    if (ExactBackend::sign_cross(h.u, up) <= 0) return std::nullopt;  // as lowest_point_on_line()
+  struct Cross {
+    Iv h;
+    std::optional<V> y;
+  };
+  std::vector<Cross> ys(hs.size());
+  const Iv TO = enclose(to);
+  const IvVec UP = enclose(up);
+  for (std::size_t k = 0; k < hs.size(); ++k) {
+    const IvVec A = enclose(hs[k].a), U = enclose(hs[k].u);
+    Protect guard;
+    ys[k].h = dot(UP, A + ((TO - dot(D, A)) / dot(D, U)) * U);
+  }
+  auto exact_y = [&](std::size_t k) -> const V& {
+    if (!ys[k].y) ys[k].y = hs[k].a + ((to - dot(d, hs[k].a)) / dot(d, hs[k].u)) * hs[k].u;
+    return *ys[k].y;
+  };
+  std::size_t top = 0;
+  for (std::size_t k = 1; k < hs.size(); ++k) {
+    int order = certain_order(ys[k].h, ys[top].h);
+    if (order == 0) order = cmp(dot(up, exact_y(k)), dot(up, exact_y(top))) > 0 ? 1 : -1;
+    if (order > 0) top = k;
+  }
+  return exact_y(top);
+}
+
 /// The lowest point of R in B's numbers (computed exactly, then rounded).
 template <Backend B>
 std::optional<Vec2<typename B::FT>> lowest_point_of(const std::vector<HalfPlane<typename B::FT>>& hs,
@@ -308,6 +439,54 @@ bool satisfies_rbg_premise(const Vec2<typename B::FT>* net, const typename B::FT
   return true;
 }
 
+/// The net of a Sec. 3.3 placement in exact numbers: the same points as
+/// complete_curved_net() (the intersections of the columns K_i through q_i
+/// parallel to p_0 o with the rows through h_m parallel to d), in closed
+/// form. The second row is q_i = ((n-1-i) q_0 + i q_{n-1}) / (n-1) on L (the
+/// placement's q, or only its ends when not `q_complete`),
+/// which is parallel to d, with q_0 on p_0 o and q_{n-1} on p_n o. In the
+/// triangle o, q_0, q_{n-1}, the column through q_m meets p_n o at
+/// h_m = (m q_{n-1} + (n-1-m) o) / (n-1) (intercept theorem), and the row
+/// through h_m meets the column through q_i at h_m + (q_i - q_m) (rows and
+/// the second row are parallel), so
+///   x_{i,m} = (i q_{n-1} + (m-i) q_0 + (n-1-m) o) / (n-1),  0 <= i <= m <= n-1,
+/// stored as p_{i, n-m} (x_{0,0} = o, x_{i,n-1} = q_i, x_{m,m} = h_m). It
+/// fails exactly where complete_curved_net() does: when K_i is parallel to
+/// p_n o or to d (n >= 3), which the placement's own checks already exclude.
+inline bool sec33_net_exact(const Poly<Rational>& c, const Vec2<Rational>& o, const Vec2<Rational>& d,
+                            const std::vector<Vec2<Rational>>& q, bool q_complete, Vec2<Rational>* net) {
+  const int n = int(c.size()) - 1;
+  auto put = [&](int i, int j, const Vec2<Rational>& v) { net[bernstein_index(n, n - i - j, i)] = v; };
+  for (int i = 0; i <= n; ++i) put(i, 0, c[i]);
+  if (n == 1) {
+    put(0, 1, o);
+    return true;
+  }
+  // e_po x e_pn = (o - p_0) x (o - p_n) = orientation(o, p_0, p_n).
+  if (n >= 3 && (ExactBackend::orientation(o, c.front(), c.back()) == 0 ||
+                 ExactBackend::sign_cross_diff(o, c.front(), d) == 0))
+    return false;
+  const Vec2<Rational>& q0 = q.front();
+  const Vec2<Rational>& ql = q.back();
+  const PointCombination comb(&ql, &q0, &o);
+  const unsigned long k = static_cast<unsigned long>(n - 1);
+  put(0, n, o);
+  // The points to build (i, m) and their coefficients, then all at once.
+  std::vector<std::pair<int, int>> at;
+  std::vector<std::array<unsigned long, 3>> coef;
+  for (int i = 0; i < n; ++i) {
+    if (q_complete || i == 0 || i == n - 1) put(i, 1, q[std::size_t(i)]);
+    else at.push_back({i, n - 1}), coef.push_back({static_cast<unsigned long>(i), k - static_cast<unsigned long>(i), 0});  // q_i, as place_sec33_exact()
+  }
+  for (int m = 1; m < n - 1; ++m)
+    for (int i = 0; i <= m; ++i)
+      at.push_back({i, m}), coef.push_back({static_cast<unsigned long>(i), static_cast<unsigned long>(m - i), k - static_cast<unsigned long>(m)});
+  std::vector<Vec2<Rational>> x(coef.size());
+  comb.many(coef.data(), coef.size(), k, x.data());
+  for (std::size_t t = 0; t < at.size(); ++t) put(at[t].first, n - at[t].second, x[t]);
+  return true;
+}
+
 /// Exact convex hull (counter-clockwise, no collinear vertices) with the
 /// positions of two marked points in it (-1 if not a strict vertex).
 template <Backend B>
@@ -365,19 +544,18 @@ struct RbgConstruction {
   }
 
   /// The tip and the second row of one side (Sec. 3.3), or the reason.
-  struct Placement {
-    V tip;
-    std::vector<V> q;
-    std::optional<V> rows;  ///< the rows' direction when not the axis d (App. A's chord frame)
-  };
+  using Placement = SidePlacement<FT>;
 
   /// rbg: Sec. 3.3. App. A: the lower of App. A's best candidate
   /// (rbg_appendix_placement.hpp) and Sec. 3.3's placement, which lies in
   /// the common intersection of all cones and so is an admissible App. A
   /// placement too (App. A seeks the minimum-height element; its candidate
   /// levels can miss Sec. 3.3's, e.g. on a symmetric arch, or be empty).
-  static std::optional<Placement> place(const rbg::SideFrame<B>& f, const Piece<B>& p, const Context& ctx) {
-    auto sec33 = place_sec33(f, p, ctx);
+  /// Without `full_q`, an exact Sec. 3.3 placement may leave q_1 .. q_{n-2}
+  /// to the net (q_complete false: make_guarded() needs only the tip).
+  static std::optional<Placement> place(const rbg::SideFrame<B>& f, const Piece<B>& p, const Context& ctx,
+                                        bool full_q = true) {
+    auto sec33 = place_sec33(f, p, ctx, full_q);
     if constexpr (Id != ConstructionId::rbg) {
       const FT w0 = B::norm(f.p.front() - f.p.back());
       const FT delta = ctx.mu * (w0 * w0 / p.w_hat);
@@ -399,7 +577,16 @@ struct RbgConstruction {
     return sec33;
   }
 
-  static std::optional<Placement> place_sec33(const rbg::SideFrame<B>& f, const Piece<B>& p, const Context& ctx) {
+  static std::optional<Placement> place_sec33(const rbg::SideFrame<B>& f, const Piece<B>& p, const Context& ctx,
+                                              bool full_q = true) {
+    if constexpr (std::is_same_v<B, ExactBackend>) return place_sec33_exact(f, p, ctx, full_q);
+    else return place_sec33_reference(f, p, ctx);
+  }
+
+  /// Sec. 3.3's placement as written (the float backend's; for exact
+  /// numbers place_sec33_exact() computes the same placement faster).
+  static std::optional<Placement> place_sec33_reference(const rbg::SideFrame<B>& f, const Piece<B>& p,
+                                                        const Context& ctx) {
     const int n = int(f.p.size()) - 1;
     const V& p0 = f.p.front();
     const V& pn = f.p.back();
@@ -411,6 +598,7 @@ struct RbgConstruction {
     if (!low) return std::nullopt;
     const FT w = B::norm(p0 - pn);
     Placement pl;
+    pl.sec33 = true;
     // Sec. 3.3 step 2: tip = p + mu w^2/w_hat n. The straight sides must
     // cross a line parallel to d inside R below the tip (step 3); that needs
     // the tip above both curve endpoints in n, which holds when d is parallel
@@ -443,15 +631,186 @@ struct RbgConstruction {
     return pl;
   }
 
+  /// The placement make_guarded() kept for this side, if made in the same context.
+  static const Placement* kept_placement(const Piece<B>& p, int side, const Context& ctx) {
+    const auto& kept = p.placement[std::size_t(side)];
+    if (!kept || kept->o_point != int(ctx.o_point) || B::compare(kept->mu, ctx.mu) != 0) return nullptr;
+    return &*kept;
+  }
+
+  /// place_sec33() in exact numbers, the same placement computed with fewer
+  /// and shorter operations: the decisions (which vertex of R is lowest,
+  /// the slab, an endpoint's excess, which half-plane the straight sides
+  /// enter R through, the sign checks) are taken on interval enclosures where
+  /// these prove them and on the exact numbers otherwise; L's level, the
+  /// simplest rational between the higher entry point and the tip, is the
+  /// simplest rational between the enclosures' outer bounds whenever that
+  /// lies between their inner bounds (it is then the simplest of every
+  /// interval in between); the points are built exactly: the tip,
+  /// q_0 = p_0 + t_0 (tip - p_0) with t_0 = (level - n.p_0) / (n.tip - n.p_0)
+  /// (and q_{n-1} alike), and q_i = ((n-1-i) q_0 + i q_{n-1}) / (n-1).
+  static std::optional<Placement> place_sec33_exact(const rbg::SideFrame<B>& f, const Piece<B>& p,
+                                                    const Context& ctx, bool full_q = true) {
+    using namespace exact_iv;
+    const int n = int(f.p.size()) - 1;
+    const V& p0 = f.p.front();
+    const V& pn = f.p.back();
+    const V& d = f.axis.d;
+    const V& nn = f.axis.n;
+    const auto hs = rbg::common_region<B>(f);
+    const auto low = rbg::tip_base_filtered(hs, f.p, d, nn);
+    if (!low) return std::nullopt;
+    const FT w = B::norm(p0 - pn);
+    Placement pl;
+    pl.sec33 = true;
+    FT raise = ctx.mu * (w * w / p.w_hat);
+    const IvVec NN = enclose(nn), LOW = enclose(*low);
+    std::optional<FT> base, nn2;
+    for (const V* e : {&p0, &pn}) {
+      int sg;
+      {
+        Protect guard;
+        sg = certain_sign(dot(NN, enclose(*e) - LOW));
+      }
+      if (sg == 2 || sg > 0) {
+        if (!base) base = dot(nn, *low), nn2 = dot(nn, nn);
+        const FT over = dot(nn, *e) - *base;
+        if (sgn(over) > 0) raise = raise + over / *nn2;
+      }
+    }
+    pl.tip = *low + raise * nn;
+    if (n == 1) return pl;
+    const IvVec TIP = enclose(pl.tip);
+    // L's level: the entry points' levels n.from + s_max n.(tip - from) and the tip's, enclosed.
+    std::optional<FT> level;
+    {
+      Iv lo(0), hi(0);
+      bool first = true;
+      for (const V* from : {&p0, &pn}) {
+        const IvVec F = enclose(*from);
+        Iv s_max(0), lev(0);
+        for (const auto& h : hs) {
+          const IvVec U = enclose(h.u), A = enclose(h.a);
+          Iv h0, rate;
+          int s0, sr;
+          {
+            Protect guard;
+            h0 = cross(U, F - A);
+            s0 = certain_sign(h0);
+          }
+          if (s0 == 2) s0 = -ExactBackend::sign_cross_diff(*from, h.a, h.u);
+          if (s0 >= 0) continue;
+          {
+            Protect guard;
+            rate = cross(U, TIP - F);
+            sr = certain_sign(rate);
+          }
+          if (sr == 2) sr = -ExactBackend::sign_cross_diff(pl.tip, *from, h.u);
+          if (sr <= 0) continue;
+          Protect guard;
+          s_max = max(s_max, -h0 / rate);
+        }
+        {
+          Protect guard;
+          lev = dot(NN, F) + s_max * dot(NN, TIP - F);
+          lo = first ? lev : max(lo, lev);
+          hi = dot(NN, TIP);
+        }
+        first = false;
+      }
+      if (certain_order(lo, hi) < 0) {
+        const Rational outer = simplest_between(rational_from_double(lo.inf()), rational_from_double(hi.sup()));
+        if (cmp(outer, rational_from_double(lo.sup())) > 0 && cmp(outer, rational_from_double(hi.inf())) < 0)
+          level = outer;
+      }
+    }
+    if (!level) {  // undecided on the enclosures: as place_sec33()
+      const V e0 = rbg::entry_point<B>(hs, p0, pl.tip), e1 = rbg::entry_point<B>(hs, pn, pl.tip);
+      FT lo = dot(nn, e0);
+      if (B::compare(dot(nn, e1), lo) > 0) lo = dot(nn, e1);
+      const FT hi = dot(nn, pl.tip);
+      if (B::compare(lo, hi) >= 0) return std::nullopt;
+      level = B::between(lo, hi);
+    }
+    // den_e = n.(tip - e) > 0 for both straight sides.
+    for (const V* e : {&p0, &pn}) {
+      int sg;
+      {
+        Protect guard;
+        sg = certain_sign(dot(NN, TIP - enclose(*e)));
+      }
+      if (sg == 2) sg = sgn(dot(nn, pl.tip - *e));
+      if (sg <= 0) return std::nullopt;
+    }
+    // q = e + t (tip - e), t = (level - n.e) / n.(tip - e), in integers with
+    // one gcd per coordinate: with tip - e = (X / (G x), Y / (G y)) (G the
+    // gcd of the two denominators) and W = n.x X y + n.y Y x (so that
+    // n.(tip - e) = W / (G x y)), t (tip - e) = (R X y / W, R Y x / W) with
+    // R = level - n.e. The height n.(tip - p_0) is W / (G x y) of p_0's side.
+    auto on_side = [&](const V& e, FT* height) {
+      const V delta = pl.tip - e;
+      mpz_class g, xd, yd;
+      mpz_gcd(g.get_mpz_t(), delta.x.get_den_mpz_t(), delta.y.get_den_mpz_t());
+      mpz_divexact(xd.get_mpz_t(), delta.x.get_den_mpz_t(), g.get_mpz_t());
+      mpz_divexact(yd.get_mpz_t(), delta.y.get_den_mpz_t(), g.get_mpz_t());
+      const FT wq = nn.x * FT(delta.x.get_num() * yd) + nn.y * FT(delta.y.get_num() * xd);
+      const FT r = *level - dot(nn, e);
+      auto part = [&](const mpz_class& num, const mpz_class& other) {
+        FT v;
+        mpz_ptr vn = mpq_numref(v.get_mpq_t());
+        mpz_ptr vd = mpq_denref(v.get_mpq_t());
+        mpz_mul(vn, r.get_num_mpz_t(), num.get_mpz_t());
+        mpz_mul(vn, vn, other.get_mpz_t());
+        mpz_mul(vn, vn, wq.get_den_mpz_t());
+        mpz_mul(vd, r.get_den_mpz_t(), wq.get_num_mpz_t());
+        v.canonicalize();  // wq > 0 (den > 0 above): the denominator is positive
+        return v;
+      };
+      if (height) {
+        FT& h = *height;
+        mpz_set(mpq_numref(h.get_mpq_t()), wq.get_num_mpz_t());
+        mpz_mul(mpq_denref(h.get_mpq_t()), wq.get_den_mpz_t(), g.get_mpz_t());
+        mpz_mul(mpq_denref(h.get_mpq_t()), mpq_denref(h.get_mpq_t()), xd.get_mpz_t());
+        mpz_mul(mpq_denref(h.get_mpq_t()), mpq_denref(h.get_mpq_t()), yd.get_mpz_t());
+        h.canonicalize();
+      }
+      return V(FT(e.x + part(delta.x.get_num(), yd)), FT(e.y + part(delta.y.get_num(), xd)));
+    };
+    pl.q.resize(std::size_t(n));
+    V& q0 = pl.q.front();
+    V& ql = pl.q.back();
+    FT height;
+    q0 = on_side(p0, &height);
+    ql = on_side(pn, nullptr);
+    pl.height = std::move(height);
+    int sg;
+    {
+      Protect guard;
+      sg = certain_sign(dot(enclose(d), enclose(ql) - enclose(q0)));
+    }
+    if (sg == 2) sg = sgn(dot(d, ql - q0));
+    if (sg <= 0) return std::nullopt;
+    if (n > 2 && full_q) {
+      const PointCombination comb(&ql, &q0);
+      const unsigned long k = static_cast<unsigned long>(n - 1);
+      std::vector<std::array<unsigned long, 3>> coef;
+      for (unsigned long i = 1; i < k; ++i) coef.push_back({i, k - i, 0});
+      comb.many(coef.data(), coef.size(), k, pl.q.data() + 1);
+    }
+    pl.q_complete = full_q || n <= 2;
+    return pl;
+  }
+
   static bool make_guarded(Piece<B>& p, const Context& ctx) {
     std::vector<V> pts(p.c.begin(), p.c.end());
+    p.placement = {};
     p.height = FT(0);
     bool have_normal = false;
     for (int side = 0; side < 2; ++side) {
       if (!(side == 0 ? p.guard_left : p.guard_right)) continue;
       const auto f = frame(p, side, ctx);
       if (!f) return false;
-      const auto pl = place(*f, p, ctx);
+      auto pl = place(*f, p, ctx, false);
       if (!pl) return false;
       p.tip[std::size_t(side)] = pl->tip;
       if (!have_normal) {
@@ -465,7 +824,7 @@ struct RbgConstruction {
       // neighbour is, without end: rbg-visibility on rational D_0069); their
       // height is the tip's distance from the chord line (1-norm units).
       if constexpr (Id == ConstructionId::rbg) {
-        p.height = p.height + dot(f->axis.n, pl->tip - f->p.front());
+        p.height = p.height + (pl->height ? *pl->height : FT(dot(f->axis.n, pl->tip - f->p.front())));
       } else {
         const V chord = f->p.back() - f->p.front();
         FT h = cross(chord, pl->tip - f->p.front()) / B::norm(chord);
@@ -473,6 +832,11 @@ struct RbgConstruction {
         p.height = p.height + h;
       }
       pts.push_back(pl->tip);
+      Placement& kept = p.placement[std::size_t(side)].emplace(std::move(*pl));
+      kept.d = f->axis.d;
+      kept.o = f->o;
+      kept.mu = ctx.mu;
+      kept.o_point = int(ctx.o_point);
     }
     if (!have_normal) {  // neither side guarded (not produced by the pipeline)
       const auto ax = curve_axis<B>(p.c);
@@ -502,18 +866,40 @@ struct RbgConstruction {
     return build_net(f, pl, net.data(), w) && rbg::satisfies_rbg_premise<B>(net.data(), w.data(), n, f.o);
   }
 
+  /// Step (4): the net of one side, from the placement make_guarded() kept
+  /// (the same numbers as a rebuilt one: same piece, same context), else built.
   static std::string element(const Piece<B>& p, int side, const Context& ctx, V* net, FT* weights, bool self_check) {
-    const auto f = frame(p, side, ctx);
-    if (!f) return "is not guardable (RBG Def. 5) on this side";
-    const auto pl = place(*f, p, ctx);
-    if (!pl) return "has a degenerate construction (the region of the second row is empty or the tip not above it: "
-                    "possible only through rounding)";
-    const int n = int(f->p.size()) - 1;
-    std::vector<FT> local;
-    if (!build_net(*f, *pl, net, local))
-      return "has a degenerate construction (parallel lines: possible only through rounding)";
+    std::optional<Placement> built;
+    const Placement* pl = kept_placement(p, side, ctx);
+    if (!pl) {
+      const auto f = frame(p, side, ctx);
+      if (!f) return "is not guardable (RBG Def. 5) on this side";
+      built = place(*f, p, ctx);
+      if (!built) return "has a degenerate construction (the region of the second row is empty or the tip not above "
+                         "it: possible only through rounding)";
+      built->d = f->axis.d;
+      built->o = f->o;
+      pl = &*built;
+    }
+    // The side's control points and weights (side_frame()'s, without the cones).
+    const Poly<FT> c = side == 0 ? p.c : reversed(p.c);
+    std::vector<FT> w = side == 0 ? p.w : std::vector<FT>(p.w.rbegin(), p.w.rend());
+    if (w.empty()) w.assign(c.size(), FT(1));
+    const int n = int(c.size()) - 1;
+    bool net_ok;
+    if constexpr (std::is_same_v<B, ExactBackend>) {
+      net_ok = pl->sec33 && n >= 2 ? rbg::sec33_net_exact(c, pl->tip, pl->d, pl->q, pl->q_complete, net)
+                                   : complete_curved_net<B>(c, pl->tip, pl->rows ? *pl->rows : pl->d, pl->q, net);
+    } else {
+      net_ok = complete_curved_net<B>(c, pl->tip, pl->rows ? *pl->rows : pl->d, pl->q, net);
+    }
+    if (!net_ok) return "has a degenerate construction (parallel lines: possible only through rounding)";
+    // Theorem 1 conditions 1 and 2: row 0 carries the curve's weights, every other weight is 1.
+    const std::size_t m = triangle_point_count(n);
+    std::vector<FT> local(m, FT(1));
+    for (int j = 0; j <= n; ++j) local[bernstein_index(n, n - j, j)] = w[std::size_t(j)];
     if (weights) std::copy(local.begin(), local.end(), weights);
-    if (self_check && !rbg::satisfies_rbg_premise<B>(net, local.data(), n, f->o))
+    if (self_check && !rbg::satisfies_rbg_premise<B>(net, local.data(), n, pl->o))
       return "violates the premise of RBG Theorem 1 (Lemma 4 sectors or Lemma 6 net orientation; numerical degeneracy)";
     return "";
   }

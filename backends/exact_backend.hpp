@@ -42,6 +42,8 @@ struct ExactBackend {
   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
   static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);
+  /// Sign of (a - b) x v, without constructing a - b unless the filter fails.
+  static int sign_cross_diff(const Vec2<FT>& a, const Vec2<FT>& b, const Vec2<FT>& v);
   static int compare(const FT& a, const FT& b) { return cmp(a, b) < 0 ? -1 : (cmp(a, b) > 0 ? 1 : 0); }
 };
 

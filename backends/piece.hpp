@@ -19,6 +19,25 @@ struct Box2 {
   double xmin, ymin, xmax, ymax;
 };
 
+/// An element placement of one side (rbg constructions, RBG Sec. 3.3 and
+/// App. A): the tip, the second row q_0 .. q_{n-1}, the rows' direction
+/// when it is not the axis d, and what the net needs of the side frame
+/// (the axis d and the point o). make_guarded() keeps it in the piece
+/// together with the context it was made in, and element() reuses it in
+/// step (4) instead of rebuilding the same numbers.
+template <class FT>
+struct SidePlacement {
+  Vec2<FT> tip;
+  std::vector<Vec2<FT>> q;
+  std::optional<Vec2<FT>> rows;  ///< the rows' direction when not the axis d (App. A's chord frame)
+  bool sec33 = false;            ///< Sec. 3.3's placement: q evenly spaced on L, q_0 on p_0 tip, q_{n-1} on p_n tip
+  bool q_complete = true;        ///< false: only q_0 and q_{n-1} set (an exact Sec. 3.3 placement kept for its tip)
+  Vec2<FT> d{}, o{};             ///< the side frame's axis d and point o
+  std::optional<FT> height{};    ///< n.(tip - p_0) when the placement computed it
+  FT mu{};                       ///< the context it was made in
+  int o_point = -1;
+};
+
 template <Backend B>
 struct Piece {
   using FT = typename B::FT;
@@ -42,6 +61,8 @@ struct Piece {
   Envelope<FT> envelope{};   ///< [p_0, o_r, p_n, o_l], one-sided: the unguarded corner is x of that side
   EnvelopeIntervals envelope_iv{};  ///< the envelope in enclosing double intervals (filter)
   Box2 box{};
+  /// rbg only: each side's placement as make_guarded() made it (construction_rbg.hpp).
+  std::array<std::optional<SidePlacement<FT>>, 2> placement{};
 
   // Moves declared noexcept (see core/vec2.hpp) so that growing a vector of
   // pieces moves them instead of copying every exact number.

@@ -145,6 +145,18 @@ int ExactBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<F
   return sign_of(Rational((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x)));
 }
 
+int ExactBackend::sign_cross_diff(const Vec2<FT>& a, const Vec2<FT>& b, const Vec2<FT>& v) {
+  auto& st = predicate_stats();
+  ++st.invocations;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const int s = certain_sign((interval(a.x) - interval(b.x)) * interval(v.y) - (interval(a.y) - interval(b.y)) * interval(v.x));
+    if (s != 2) return s;
+  }
+  ++st.exact_fallbacks;
+  return sign_of(Rational(Rational(a.x - b.x) * v.y - Rational(a.y - b.y) * v.x));
+}
+
 // --- float backend ---------------------------------------------------------
 
 int FloatBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {

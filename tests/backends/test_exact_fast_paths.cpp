@@ -1,13 +1,15 @@
 // The exact backend's fast paths compute the same numbers as the reference
 // formulas they replace (docs/design.md, "Exact speed"): small-integer
-// combinations with shared gcds and the straight elements' points. Random
-// and degenerate inputs (zeros, shared denominators) against plain rational
+// combinations with shared gcds, the filtered lowest point and tip base of
+// the common region, Sec. 3.3's placement, the closed-form net, and the
+// straight elements' points. Random and degenerate inputs (ties, parallel
+// and concurrent lines, shared denominators) against plain rational
 // arithmetic.
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "backends/exact_backend.hpp"
+#include "backends/construction_rbg.hpp"
 #include "backends/exact_combination.hpp"
 #include "backends/straight_element.hpp"
 
@@ -85,6 +87,120 @@ TEST(RationalCombination, EqualsPlainArithmetic) {
       ASSERT_EQ(got.get_den(), canon.get_den());
     }
   }
+}
+
+std::vector<rbg::HalfPlane<Q>> random_halfplanes(std::mt19937_64& rng, bool small) {
+  std::vector<rbg::HalfPlane<Q>> hs(2 + rng() % 4);
+  for (auto& h : hs) {
+    if (small) {  // small integers: parallel, concurrent and tied vertices
+      h.u = {int(rng() % 5) - 2, int(rng() % 5) - 2};
+      h.a = {int(rng() % 5) - 2, int(rng() % 5) - 2};
+    } else {
+      h.u = {random_rational(rng, 60), random_rational(rng, 60)};
+      h.a = {random_rational(rng, 60), random_rational(rng, 60)};
+    }
+    if (h.u == V{}) h.u = {1, 0};
+  }
+  return hs;
+}
+
+TEST(RbgFilteredRegion, LowestPointAndTipBaseEqualTheReference) {
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 4000; ++round) {
+    const bool small = round % 2 == 0;
+    const auto hs = random_halfplanes(rng, small);
+    const V up = small ? V{int(rng() % 3) - 1, 1} : V{random_rational(rng, 40), random_rational(rng, 40)};
+    ASSERT_EQ(rbg::lowest_point_filtered(hs, up), rbg::lowest_point(hs, up));
+    Poly<Q> c(2 + rng() % 4);
+    for (auto& p : c) p = small ? V{int(rng() % 7) - 3, int(rng() % 7) - 3} : V{random_rational(rng, 40), random_rational(rng, 40)};
+    // d perpendicular to up (as the side frame's axis and normal) or not.
+    const V d = rng() % 3 ? V{up.y, -up.x} : V{random_rational(rng, 20), random_rational(rng, 20)};
+    ASSERT_EQ(rbg::tip_base_filtered(hs, c, d, up), rbg::tip_base(hs, c, d, up));
+  }
+}
+
+/// Rational and polynomial pieces as the datasets make them (dyadic points
+/// and weights), bisected to random depths.
+std::vector<Piece<B>> random_pieces(std::mt19937_64& rng, int count) {
+  std::vector<Piece<B>> out;
+  std::uniform_real_distribution<double> unit(0, 1), weight(0.1, 10);
+  for (int k = 0; k < count; ++k) {
+    const int degree = 1 + int(rng() % 4);
+    const bool rational = rng() % 4 != 0;
+    InputCurve curve;
+    V p = {rational_from_double(float(unit(rng))), rational_from_double(float(unit(rng)))};
+    for (int i = 0; i <= degree; ++i) {
+      curve.poles.push_back(p);
+      p = p + V{rational_from_double(float(unit(rng) * 0.1)), rational_from_double(float((unit(rng) - 0.5) * 0.1))};
+      if (rng() % 8 == 0 && i + 1 <= degree) p = curve.poles.back() + curve.poles.back() - curve.poles[i == 0 ? 0 : i - 1];
+    }
+    if (rational) {
+      for (int i = 0; i <= degree; ++i)
+        curve.weights.push_back(i == 0 || i == degree ? Q(1) : rational_from_double(float(weight(rng))));
+    }
+    Piece<B> piece;
+    if (rational) {
+      piece.hom = homogeneous(curve);
+      set_rational_form(piece);
+    } else {
+      piece.c = curve.poles;
+    }
+    const int depth = int(rng() % 5);
+    for (int i = 0; i < depth; ++i) piece = (rng() & 1) ? bisect_piece(piece).first : bisect_piece(piece).second;
+    piece.w_hat = B::norm(piece.c.front() - piece.c.back()) * (1 + int(rng() % 4));
+    if (piece.w_hat == 0) continue;
+    out.push_back(std::move(piece));
+  }
+  return out;
+}
+
+TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
+  std::mt19937_64 rng(5);
+  int placed = 0;
+  for (OPoint o : {OPoint::midpoint, OPoint::p0, OPoint::below_w}) {
+    ConstructionContext<B> ctx;
+    ctx.mu = Q(1, 100);
+    ctx.o_point = o;
+    for (const Piece<B>& p : random_pieces(rng, 300)) {
+      for (int side = 0; side < 2; ++side) {
+        const auto f = RbgConstruction<B>::frame(p, side, ctx);
+        if (!f) continue;
+        const auto fast = RbgConstruction<B>::place_sec33_exact(*f, p, ctx);
+        const auto ref = RbgConstruction<B>::place_sec33_reference(*f, p, ctx);
+        ASSERT_EQ(fast.has_value(), ref.has_value());
+        if (!fast) continue;
+        ++placed;
+        ASSERT_EQ(fast->tip, ref->tip);
+        ASSERT_EQ(fast->q, ref->q);
+        EXPECT_TRUE(fast->sec33 && ref->sec33);
+        if (fast->height) {
+          ASSERT_EQ(*fast->height, dot(f->axis.n, fast->tip - f->p.front()));
+        }
+        const int n = int(f->p.size()) - 1;
+        std::vector<V> a(triangle_point_count(n)), b(a.size());
+        const bool ok_ref = complete_curved_net<B>(f->p, ref->tip, f->axis.d, ref->q, a.data());
+        const bool ok_fast = n >= 2 ? rbg::sec33_net_exact(f->p, fast->tip, f->axis.d, fast->q, true, b.data())
+                                    : complete_curved_net<B>(f->p, fast->tip, f->axis.d, fast->q, b.data());
+        ASSERT_EQ(ok_fast, ok_ref);
+        if (ok_ref) {
+          ASSERT_EQ(a, b);
+        }
+        // The placement make_guarded() keeps (only q_0, q_{n-1}) gives the same net.
+        if (n >= 3) {
+          auto lazy = RbgConstruction<B>::place_sec33_exact(*f, p, ctx, false);
+          ASSERT_TRUE(lazy && !lazy->q_complete);
+          ASSERT_EQ(lazy->q.front(), ref->q.front());
+          ASSERT_EQ(lazy->q.back(), ref->q.back());
+          std::vector<V> c2(a.size());
+          ASSERT_EQ(rbg::sec33_net_exact(f->p, lazy->tip, f->axis.d, lazy->q, false, c2.data()), ok_ref);
+          if (ok_ref) {
+            ASSERT_EQ(a, c2);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(placed, 500);
 }
 
 TEST(StraightElementExact, EqualsTheStepwiseSums) {
