@@ -92,31 +92,119 @@ Vec2<typename B::FT> o_point(const Poly<typename B::FT>& p, OPoint choice) {
 }
 
 /// The side frame of (p, w), or nullopt if the curve is not guardable (Def. 5).
+/// Without `with_axis` the axis is left unset (guardability alone).
 template <Backend B>
-std::optional<SideFrame<B>> side_frame(Poly<typename B::FT> p, std::vector<typename B::FT> w, OPoint choice) {
+std::optional<SideFrame<B>> side_frame(Poly<typename B::FT> p, std::vector<typename B::FT> w, OPoint choice,
+                                       bool with_axis = true) {
   using FT = typename B::FT;
   SideFrame<B> f;
   const std::size_t m = p.size();
   if (w.empty()) w.assign(m, FT(1));
   f.o = o_point<B>(p, choice);
   f.aux.reserve(m);
-  for (std::size_t i = 0; i < m; ++i) f.aux.push_back(f.o + w[i] * (p[i] - f.o));
+  for (std::size_t i = 0; i < m; ++i) {
+    // o + 1 (p_i - o) is p_i (the end weights, and every weight of a polynomial piece).
+    if constexpr (std::is_same_v<B, ExactBackend>)
+      if (w[i] == 1) {
+        f.aux.push_back(p[i]);
+        continue;
+      }
+    f.aux.push_back(f.o + w[i] * (p[i] - f.o));
+  }
   const Poly<FT> v = control_vectors(p), av = control_vectors(f.aux);
   const auto c1 = vector_cone<B>(v.begin(), v.end());
   const auto c2 = vector_cone<B>(av.begin(), av.end());
   if (!c1 || !c2) return std::nullopt;
-  Poly<FT> all = v;
-  all.insert(all.end(), av.begin(), av.end());
-  const auto c = vector_cone<B>(all.begin(), all.end());
+  const auto c = vector_cone<B>(v.begin(), v.end(), av.begin(), av.end());
   if (!c) return std::nullopt;
   f.vm = c1->first;
   f.vp = c1->second;
   f.avm = c2->first;
   f.avp = c2->second;
-  f.axis = axis_from_cone<B>(c->first, c->second);
+  if (with_axis) f.axis = axis_from_cone<B>(c->first, c->second);
   f.p = std::move(p);
   f.w = std::move(w);
   return f;
+}
+
+/// vector_cone() on interval enclosures of the vectors: 1 if the vectors lie
+/// in an open half-plane, 0 if not, -1 if the intervals do not decide some
+/// step (vector_cone()'s steps, each taken only when its signs are proven).
+inline int vector_cone_filtered(const std::vector<exact_iv::IvVec>& v) {
+  using namespace exact_iv;
+  auto nonzero = [](const IvVec& a) {
+    const int sx = certain_sign(a.x), sy = certain_sign(a.y);
+    return sx == 1 || sx == -1 || sy == 1 || sy == -1;
+  };
+  if (v.empty()) return 0;
+  Protect guard;
+  if (!nonzero(v[0])) return -1;
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (!nonzero(v[i])) return -1;
+    const int ca = certain_sign(cross(v[a], v[i])), cb = certain_sign(cross(v[i], v[b]));
+    if (ca == 2 || cb == 2) return -1;
+    if (ca == 0 || cb == 0) return -1;  // parallel: vector_cone() asks for the dot product
+    if (ca > 0 && cb > 0) continue;
+    if (ca < 0) {
+      if (cb < 0) return 0;
+      a = i;
+    } else {
+      b = i;  // ca > 0 > cb
+    }
+  }
+  return 1;
+}
+
+/// side_frame(p, w, choice, false).has_value() for exact numbers, with p
+/// and w in the side's order (reversed: the piece's, read backwards): the
+/// same cones decided on enclosures of the points, the auxiliary points and
+/// the control vectors, exactly where these do not decide.
+inline bool guardable_side_exact(const Poly<Rational>& c, const std::vector<Rational>& w, bool reversed,
+                                 OPoint choice) {
+  using namespace exact_iv;
+  const std::size_t m = c.size();
+  auto at = [&](std::size_t i) -> const Vec2<Rational>& { return c[reversed ? m - 1 - i : i]; };
+  auto weight_one = [&](std::size_t i) { return w.empty() || w[reversed ? m - 1 - i : i] == 1; };
+  std::vector<IvVec> P(m), A(m), v(m - 1), av(m - 1), all;
+  for (std::size_t i = 0; i < m; ++i) P[i] = enclose(at(i));
+  std::vector<Iv> W(m, Iv(1));
+  for (std::size_t i = 0; i < m; ++i)
+    if (!weight_one(i)) W[i] = enclose(w[reversed ? m - 1 - i : i]);
+  {
+    Protect guard;
+    const IvVec mid = Iv(0.5) * (P[0] + P[m - 1]);
+    const IvVec chord = P[m - 1] - P[0];
+    const IvVec down{chord.y, -chord.x};  // -perp(p_n - p_0)
+    IvVec o = mid;
+    switch (choice) {
+      case OPoint::p0: o = P[0]; break;
+      case OPoint::below_w: o = mid + down; break;
+      case OPoint::below_half_w: o = mid + Iv(0.5) * down; break;
+      case OPoint::midpoint: break;
+    }
+    for (std::size_t i = 0; i < m; ++i) A[i] = weight_one(i) ? P[i] : o + W[i] * (P[i] - o);
+    for (std::size_t i = 0; i + 1 < m; ++i) v[i] = P[i + 1] - P[i], av[i] = A[i + 1] - A[i];
+  }
+  // v then av, without the auxiliary vectors that are control vectors exactly
+  // (both ends of unit weight): a vector equal to an earlier one lies in the
+  // cone that vector_cone() has grown by then and changes nothing.
+  all = v;
+  for (std::size_t i = 0; i + 1 < m; ++i)
+    if (!(weight_one(i) && weight_one(i + 1))) all.push_back(av[i]);
+  const int r1 = vector_cone_filtered(v);
+  if (r1 == 0) return false;
+  const int r2 = r1 < 0 ? -1 : vector_cone_filtered(av);
+  if (r2 == 0) return false;
+  const int r3 = r2 < 0 ? -1 : vector_cone_filtered(all);
+  if (r3 >= 0) return r3 == 1;
+  // Undecided: the exact frame.
+  Poly<Rational> pc(m);
+  std::vector<Rational> wc;
+  for (std::size_t i = 0; i < m; ++i) pc[i] = at(i);
+  if (!w.empty())
+    for (std::size_t i = 0; i < m; ++i) wc.push_back(w[reversed ? m - 1 - i : i]);
+  return side_frame<ExactBackend>(std::move(pc), std::move(wc), choice, false).has_value();
 }
 
 /// Of the apexes pts[0 .. count), the one maximising cross(u, .): the binding
@@ -538,7 +626,15 @@ struct RbgConstruction {
   static bool guardable(const Piece<B>& p, const Context& ctx) {
     for (int side = 0; side < 2; ++side) {
       if (!(side == 0 ? p.guard_left : p.guard_right)) continue;
-      if (!frame(p, side, ctx)) return false;
+      if constexpr (std::is_same_v<B, ExactBackend>) {
+        if (!rbg::guardable_side_exact(p.c, p.w, side == 1, ctx.o_point)) return false;
+        continue;
+      }
+      const bool ok = side == 0 ? rbg::side_frame<B>(p.c, p.w, ctx.o_point, false).has_value()
+                                : rbg::side_frame<B>(reversed(p.c), std::vector<FT>(p.w.rbegin(), p.w.rend()),
+                                                     ctx.o_point, false)
+                                      .has_value();
+      if (!ok) return false;
     }
     return true;
   }

@@ -31,25 +31,42 @@ struct CurveAxis {
 /// two opposite ones). Exact: decided with B's predicates only.
 template <Backend B, class It>
 std::optional<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> vector_cone(It first, It last) {
+  return vector_cone<B>(first, last, last, last);
+}
+
+/// The same for the vectors of [first, last) followed by those of
+/// [first2, last2) (one sequence, without copying it).
+template <Backend B, class It, class It2>
+std::optional<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> vector_cone(It first, It last, It2 first2,
+                                                                                  It2 last2) {
   using V = Vec2<typename B::FT>;
   const V zero{};
-  if (first == last || *first == zero) return std::nullopt;
-  V a = *first, b = *first;  // current cone [a, b], counter-clockwise from a to b, angle < pi
-  for (It it = std::next(first); it != last; ++it) {
-    const V& v = *it;
-    if (v == zero) return std::nullopt;
-    const int ca = B::sign_cross(a, v), cb = B::sign_cross(v, b);
-    if ((ca == 0 && B::sign_dot(a, v) < 0) || (cb == 0 && B::sign_dot(v, b) < 0)) return std::nullopt;  // opposite
-    if (ca >= 0 && cb >= 0) continue;  // inside the cone
-    if (ca < 0) {                      // clockwise of a: widen to [v, b]
-      if (cb <= 0) return std::nullopt;
-      a = v;
-    } else {                           // counter-clockwise of b: widen to [a, v]
-      if (ca <= 0) return std::nullopt;
-      b = v;
-    }
+  if (first == last) {
+    if (first2 == last2) return std::nullopt;
+    return vector_cone<B>(first2, last2);
   }
-  return std::make_pair(a, b);
+  if (*first == zero) return std::nullopt;
+  const V* a = &*first;  // current cone [a, b], counter-clockwise from a to b, angle < pi
+  const V* b = a;
+  auto step = [&](const V& v) {
+    if (v == zero) return false;
+    const int ca = B::sign_cross(*a, v), cb = B::sign_cross(v, *b);
+    if ((ca == 0 && B::sign_dot(*a, v) < 0) || (cb == 0 && B::sign_dot(v, *b) < 0)) return false;  // opposite
+    if (ca >= 0 && cb >= 0) return true;  // inside the cone
+    if (ca < 0) {                         // clockwise of a: widen to [v, b]
+      if (cb <= 0) return false;
+      a = &v;
+    } else {                              // counter-clockwise of b: widen to [a, v]
+      if (ca <= 0) return false;
+      b = &v;
+    }
+    return true;
+  };
+  for (It it = std::next(first); it != last; ++it)
+    if (!step(*it)) return std::nullopt;
+  for (It2 it = first2; it != last2; ++it)
+    if (!step(*it)) return std::nullopt;
+  return std::make_pair(*a, *b);
 }
 
 /// The axis and normal for a cone of vectors with extreme vectors s^- (cw-most)

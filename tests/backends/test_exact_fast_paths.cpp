@@ -156,7 +156,7 @@ std::vector<Piece<B>> random_pieces(std::mt19937_64& rng, int count) {
 
 TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
   std::mt19937_64 rng(5);
-  int placed = 0;
+  int placed = 0, unguardable = 0;
   for (OPoint o : {OPoint::midpoint, OPoint::p0, OPoint::below_w}) {
     ConstructionContext<B> ctx;
     ctx.mu = Q(1, 100);
@@ -164,7 +164,11 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
     for (const Piece<B>& p : random_pieces(rng, 300)) {
       for (int side = 0; side < 2; ++side) {
         const auto f = RbgConstruction<B>::frame(p, side, ctx);
-        if (!f) continue;
+        ASSERT_EQ(rbg::guardable_side_exact(p.c, p.w, side == 1, o), f.has_value());
+        if (!f) {
+          ++unguardable;
+          continue;
+        }
         const auto fast = RbgConstruction<B>::place_sec33_exact(*f, p, ctx);
         const auto ref = RbgConstruction<B>::place_sec33_reference(*f, p, ctx);
         ASSERT_EQ(fast.has_value(), ref.has_value());
@@ -201,6 +205,7 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
     }
   }
   EXPECT_GT(placed, 500);
+  EXPECT_GT(unguardable, 50);
 }
 
 TEST(StraightElementExact, EqualsTheStepwiseSums) {
