@@ -8,6 +8,18 @@ namespace {
 constexpr unsigned long kOddPrimes[] = {3, 5, 7, 11, 13, 17, 19, 23, 29, 31};
 constexpr unsigned long kOddPrimeProduct = 3UL * 5 * 7 * 11 * 13 * 17 * 19 * 23 * 29 * 31;  // < 2^37
 static_assert(RationalCombination::kMaxCoefficient == 31, "kOddPrimes lists the odd primes up to kMaxCoefficient");
+/// x without its prime factors <= RationalCombination::kMaxCoefficient (x > 0).
+void large_part(const mpz_class& x, mpz_class& out) {
+  out = x;
+  if (out == 1) return;
+  mpz_tdiv_q_2exp(out.get_mpz_t(), out.get_mpz_t(), mpz_scan1(out.get_mpz_t(), 0));
+  const unsigned long r = mpz_fdiv_ui(out.get_mpz_t(), kOddPrimeProduct);
+  for (unsigned long p : kOddPrimes) {
+    if (r % p != 0) continue;
+    mpz_class pp = p;
+    mpz_remove(out.get_mpz_t(), out.get_mpz_t(), pp.get_mpz_t());
+  }
+}
 }  // namespace
 
 RationalCombination::RationalCombination(const Rational* x0, const Rational* x1, const Rational* x2)
@@ -29,18 +41,21 @@ const RationalCombination::Subset& RationalCombination::subset(unsigned mask) co
   for (unsigned i = 0; i < 3; ++i)
     if (mask >> i & 1u) t[count++] = i;
   auto den = [&](unsigned i) -> const mpz_class& { return x_[t[i]]->get_den(); };
-  // L and M (header comment): L = lcm of the denominators, M = the gcds met
-  // on the way; cof[i] = L / d_i from the same factors (no long division).
-  mpz_class m = 1, q;
+  // L (header comment) and cof[i] = L / d_i from the pairs' gcds (no long
+  // division); G: the lcm of the large parts (primes > kMaxCoefficient) of
+  // the gcds met on the way, a divisor of L holding every prime that can
+  // divide N with its full power in L.
+  mpz_class q, big;
   std::array<mpz_class, 3> cof;
   s.lcm = den(0);
   cof[0] = 1;
+  s.g_big = 1;
   if (count >= 2) {
     const mpz_class& g = pair_gcd(t[0], t[1]);
     mpz_divexact(cof[0].get_mpz_t(), den(1).get_mpz_t(), g.get_mpz_t());  // d_1 / g
     mpz_divexact(cof[1].get_mpz_t(), den(0).get_mpz_t(), g.get_mpz_t());  // d_0 / g
     s.lcm *= cof[0];
-    m = g;
+    large_part(g, s.g_big);
   }
   if (count == 3) {
     // gcd(lcm(d_0, d_1), d_2) = lcm(gcd(d_0, d_2), gcd(d_1, d_2)) from the pairs' gcds.
@@ -53,30 +68,18 @@ const RationalCombination::Subset& RationalCombination::subset(unsigned mask) co
     cof[0] *= q;
     cof[1] *= q;
     s.lcm *= q;
-    m *= h;
+    large_part(h, big);
+    mpz_lcm(s.g_big.get_mpz_t(), s.g_big.get_mpz_t(), big.get_mpz_t());
   }
-  // The part of L made of primes <= kMaxCoefficient (header comment): the
-  // power of 2 from the lowest set bit, the odd ones from one remainder.
-  m <<= mpz_scan1(s.lcm.get_mpz_t(), 0);
+  // The primes <= kMaxCoefficient with their full power in L: 2 from the
+  // lowest set bit, the odd ones from one remainder.
+  s.g_twos = mpz_scan1(s.lcm.get_mpz_t(), 0);
+  s.g_small = 1;
   const unsigned long r = mpz_fdiv_ui(s.lcm.get_mpz_t(), kOddPrimeProduct);
   for (unsigned long p : kOddPrimes) {
     if (r % p != 0) continue;
     mpz_class rest, pp = p, f;
     const unsigned long e = mpz_remove(rest.get_mpz_t(), s.lcm.get_mpz_t(), pp.get_mpz_t());
-    mpz_pow_ui(f.get_mpz_t(), pp.get_mpz_t(), e);
-    m *= f;
-  }
-  mpz_class g;
-  mpz_gcd(g.get_mpz_t(), s.lcm.get_mpz_t(), m.get_mpz_t());
-  s.g_twos = mpz_scan1(g.get_mpz_t(), 0);
-  mpz_tdiv_q_2exp(s.g_big.get_mpz_t(), g.get_mpz_t(), s.g_twos);
-  // Split the odd part into its primes <= kMaxCoefficient and the rest.
-  s.g_small = 1;
-  const unsigned long rg = mpz_fdiv_ui(s.g_big.get_mpz_t(), kOddPrimeProduct);
-  for (unsigned long p : kOddPrimes) {
-    if (rg % p != 0) continue;
-    mpz_class pp = p, f;
-    const unsigned long e = mpz_remove(s.g_big.get_mpz_t(), s.g_big.get_mpz_t(), pp.get_mpz_t());
     mpz_pow_ui(f.get_mpz_t(), pp.get_mpz_t(), e);
     s.g_small *= f;
   }

@@ -1,34 +1,33 @@
 // Exact small-integer combinations of a few rationals, (c_0 x_0 + ... +
 // c_{K-1} x_{K-1}) / k (K <= 3, 0 <= c_i, 1 <= k; plain rational arithmetic
-// beyond kMaxCoefficient), in canonical form, with the expensive gcds shared by all
-// combinations of the same terms.
+// beyond kMaxCoefficient), in canonical form, with the expensive gcds shared
+// by all combinations of the same terms.
 //
-// Where the exact backend's time goes (docs/design.md, "Exact speed"): its
-// numbers are canonical GMP rationals, and at the sizes of rbg/exact nets
-// (hundreds to thousands of bits) a gcd costs some twenty multiplications;
-// every mpq operation takes one to three. Many of the outputs are such
-// combinations of three points (a net of Sec. 3.3 is a grid spanned by its
-// tip and the ends of its second row; a straight element's points are
-// (k a + i b + j c) / n). Per subset of terms this class brings them once
-// to their least common denominator L (one gcd per additional term) and
-// then finds each value's gcd without a gcd of the value's size:
+// Why (docs/design.md, "Exact speed"): the exact backend's numbers are
+// canonical GMP rationals; at the sizes of rbg/exact meshes (hundreds to
+// thousands of bits) a gcd costs some forty multiplications, and every mpq
+// operation takes one to three. Many outputs are such combinations (a Sec.
+// 3.3 net is a grid spanned by its tip and the ends of its second row; a
+// straight element's points are (k a + i b + j c) / n). Per subset of terms
+// this class brings them once to their least common denominator L, from the
+// pairs' gcds (kept, shared by the subsets and settable by the caller:
+// gcd(lcm(d_0, d_1), d_2) = lcm(gcd(d_0, d_2), gcd(d_1, d_2))), and then
+// finds each value's gcd without a gcd of the value's size:
 //
-//   gcd(N, k L) = gcd(N, k gcd(L, M)),  N = sum c_i X_i (L / d_i),
+//   gcd(N, k L) = gcd(N, 2^a) gcd(N, k' S) gcd(N, G),  N = sum c_i X_i (L / d_i),
 //
-// with x_i = X_i / d_i canonical and M the product of the gcds met while
-// forming L (g = gcd(d_1, d_2), gcd(lcm(d_1, d_2), d_3), the latter as
-// lcm(gcd(d_1, d_3), gcd(d_2, d_3)): the pairs' gcds are kept and shared by
-// the subsets) and of the part of
-// L made of primes <= kMaxCoefficient. Proof, per prime p with e = v_p(L):
-// for p <= kMaxCoefficient, M holds p^e, so the right side holds all of
-// k L's p's. For p > kMaxCoefficient, p divides neither k nor any c_i > 0;
-// if only one term i of the combination has v_p(d_i) = e, every other term
-// of N is a multiple of p while c_i X_i (L / d_i) is not (p does not divide
-// X_i, as x_i is canonical), so p does not divide N; if two terms have it,
-// one of the gcds forming L holds p^e. Either way the p-part of gcd(N, kL)
-// divides the right side, which divides kL. gcd(L, M) is computed once per
-// subset; when the terms' denominators share little (the usual case), M is
-// small and each value costs a division by a small number.
+// with x_i = X_i / d_i canonical, 2^a the power of 2 in k L, k' S the odd
+// primes <= kMaxCoefficient of k L with their powers there, and G the lcm
+// of the large parts (primes > kMaxCoefficient) of the gcds met while
+// forming L (g = gcd(d_0, d_1) and h = gcd(lcm(d_0, d_1), d_2)); G divides L.
+// Proof for a prime p > kMaxCoefficient with e = v_p(L) > 0: p divides
+// neither k nor any c_i > 0; if only one term i has v_p(d_i) = e, every other
+// term of N is a multiple of p while c_i X_i (L / d_i) is not (p does not
+// divide X_i, as x_i is canonical), so p does not divide N; if two terms have
+// it, p^e divides g or h, so p^e divides G. The three factors are coprime.
+// When the terms' denominators share little (the usual case) G is small and
+// each value costs a division by a small number; the values of one subset
+// settle gcd(N, G) together (many()).
 #pragma once
 
 #include <array>
