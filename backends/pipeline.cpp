@@ -321,6 +321,7 @@ class Mesher {
       const V& a = vertices_[std::min(u, v)];
       const V& b = vertices_[std::max(u, v)];
       if constexpr (std::is_same_v<FT, Rational>) {
+        if (short_denominators({&a, &b})) return edge_points_.emplace(key(u, v), linear_edge_sums(a, b, degree_)).first->second;
         PointCombination ab(&a, &b);
         it = edge_points_.emplace(key(u, v), linear_edge_exact(ab, a, b, degree_)).first;
         if (degree_ >= 2) den_gcds_.emplace(key(u, v), std::array<mpz_class, 2>{ab.x().pair_gcd(0, 1), ab.y().pair_gcd(0, 1)});
@@ -337,6 +338,8 @@ class Mesher {
   void straight_interior(const std::array<std::size_t, 3>& f, V* net) {
     if constexpr (std::is_same_v<FT, Rational>) {
       if (degree_ < 3) return;
+      if (short_denominators({&vertices_[f[0]], &vertices_[f[1]], &vertices_[f[2]]}))
+        return straight_element_interior_sums(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], degree_, net);
       PointCombination abc(&vertices_[f[0]], &vertices_[f[1]], &vertices_[f[2]]);
       for (unsigned i = 0; i < 3; ++i)
         for (unsigned j = i + 1; j < 3; ++j)

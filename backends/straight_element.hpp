@@ -8,6 +8,7 @@
 // corners are the vertices themselves.
 #pragma once
 
+#include <initializer_list>
 #include <type_traits>
 #include <vector>
 
@@ -27,6 +28,38 @@ Vec2<typename B::FT> linear_point(const Vec2<typename B::FT>& a, const Vec2<type
   const FT fi(i), fj(j), fn(n);
   return {FT(a.x + FT(fi * FT(b.x - a.x) + fj * FT(c.x - a.x)) / fn),
           FT(a.y + FT(fi * FT(b.y - a.y) + fj * FT(c.y - a.y)) / fn)};
+}
+
+/// Exact: whether every coordinate's denominator has at most `limbs` limbs.
+/// Below about four limbs a gcd is cheap and plain rational sums beat the
+/// combination's set-up (polynomial lattice data); both give the same numbers.
+inline bool short_denominators(std::initializer_list<const Vec2<Rational>*> pts, std::size_t limbs = 4) {
+  for (const auto* p : pts)
+    if (mpz_size(p->x.get_den_mpz_t()) > limbs || mpz_size(p->y.get_den_mpz_t()) > limbs) return false;
+  return true;
+}
+
+/// Exact, with plain rational sums: a + t (b - a) / n, and
+/// a + i (b - a) / n + j (c - a) / n.
+inline std::vector<Vec2<Rational>> linear_edge_sums(const Vec2<Rational>& a, const Vec2<Rational>& b, int n) {
+  std::vector<Vec2<Rational>> pts;
+  pts.reserve(std::size_t(n) + 1);
+  pts.push_back(a);
+  const Vec2<Rational> step = (b - a) / Rational(n);
+  for (int t = 1; t < n; ++t) pts.push_back(pts.back() + step);
+  pts.push_back(b);
+  return pts;
+}
+inline void straight_element_interior_sums(const Vec2<Rational>& a, const Vec2<Rational>& b, const Vec2<Rational>& c,
+                                           int n, Vec2<Rational>* net) {
+  const Vec2<Rational> u = (b - a) / Rational(n), v = (c - a) / Rational(n);
+  for (int i = 1; i < n; ++i) {
+    Vec2<Rational> row = a + Rational(i) * u;
+    for (int j = 1; i + j < n; ++j) {
+      row += v;
+      net[bernstein_index(n, n - i - j, i)] = row;
+    }
+  }
 }
 
 /// Exact: the uniform points ((n - t) a + t b) / n of the edge a -> b from a
@@ -66,6 +99,7 @@ std::vector<Vec2<typename B::FT>> linear_edge(const Vec2<typename B::FT>& a, con
   if constexpr (std::is_same_v<typename B::FT, double>) {
     for (int t = 1; t < n; ++t) pts.push_back(linear_point<B>(a, b, a, n, t, 0));
   } else {
+    if (short_denominators({&a, &b})) return linear_edge_sums(a, b, n);
     return linear_edge_exact(PointCombination(&a, &b), a, b, n);  // ((n - t) a + t b) / n
   }
   pts.push_back(b);
@@ -84,6 +118,8 @@ void straight_element_interior(const Vec2<typename B::FT>& a, const Vec2<typenam
     for (int i = 1; i < n; ++i)        // paper i toward b
       for (int j = 1; i + j < n; ++j)  // paper j toward c, k = n-i-j > 0
         net[bernstein_index(n, n - i - j, i)] = linear_point<B>(a, b, c, n, i, j);
+  } else if (short_denominators({&a, &b, &c})) {
+    straight_element_interior_sums(a, b, c, n, net);
   } else {
     straight_element_interior_exact(PointCombination(&a, &b, &c), n, net);  // (k a + i b + j c) / n
   }

@@ -228,11 +228,19 @@ TEST(StraightElementExact, EqualsTheStepwiseSums) {
         ASSERT_EQ(edge[std::size_t(t)], cur);
       }
       ASSERT_EQ(edge.back(), b);
-      std::vector<V> net(triangle_point_count(n));
+      ASSERT_EQ(linear_edge_exact(PointCombination(&a, &b), a, b, n), linear_edge_sums(a, b, n));
+      std::vector<V> net(triangle_point_count(n)), comb(net.size()), sums(net.size());
       straight_element_interior<B>(a, b, c, n, net.data());
+      straight_element_interior_exact(PointCombination(&a, &b, &c), n, comb.data());
+      straight_element_interior_sums(a, b, c, n, sums.data());
       const V u = (b - a) / Q(n), v = (c - a) / Q(n);
       for (int i = 1; i < n; ++i)
-        for (int j = 1; i + j < n; ++j) ASSERT_EQ(net[bernstein_index(n, n - i - j, i)], a + Q(i) * u + Q(j) * v);
+        for (int j = 1; i + j < n; ++j) {
+          const std::size_t k = bernstein_index(n, n - i - j, i);
+          ASSERT_EQ(net[k], a + Q(i) * u + Q(j) * v);
+          ASSERT_EQ(comb[k], net[k]);
+          ASSERT_EQ(sums[k], net[k]);
+        }
     }
   }
 }
