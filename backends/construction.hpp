@@ -36,6 +36,10 @@ struct ConstructionContext {
   /// (RBG App. A -> Sec. 3.3, rbg_appendix_placement.hpp); null: not counted
   /// (step 4 rebuilds the placements steps 1-2 counted).
   std::size_t* sec33_placements = nullptr;
+  /// Where a rounding backend counts App. A placements whose filtered
+  /// doubles failed Theorem 1's premise and were rebuilt exactly (then
+  /// rounded); null: not counted.
+  std::size_t* appendix_exact_placements = nullptr;
 };
 
 template <class C, class B>

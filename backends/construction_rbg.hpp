@@ -234,20 +234,28 @@ std::vector<HalfPlane<typename B::FT>> common_region(const SideFrame<B>& f) {
 
 /// The lowest point in direction `up` of the intersection of half-planes
 /// whose recession cones all contain `up` strictly: a vertex (two boundary
-/// lines) where every half-plane holds. Exact (ExactBackend).
-inline std::optional<Vec2<Rational>> lowest_point(const std::vector<HalfPlane<Rational>>& hs, const Vec2<Rational>& up) {
-  std::optional<Vec2<Rational>> best;
-  Rational best_h;
+/// lines) where every half-plane holds. Exact in K's numbers (ExactBackend,
+/// or LazyNumbers: the same decisions).
+template <class K = ExactBackend>
+std::optional<Vec2<typename K::FT>> lowest_point(const std::vector<HalfPlane<typename K::FT>>& hs,
+                                                 const Vec2<typename K::FT>& up) {
+  using FT = typename K::FT;
+  std::optional<Vec2<FT>> best;
+  FT best_h;
   for (std::size_t i = 0; i < hs.size(); ++i)
     for (std::size_t j = i + 1; j < hs.size(); ++j) {
-      const auto x = intersect_lines<ExactBackend>(hs[i].a, hs[i].u, hs[j].a, hs[j].u);
-      if (!x) continue;
+      // intersect_lines(): the crossing of the two boundary lines.
+      if (K::sign_cross(hs[i].u, hs[j].u) == 0) continue;
+      const Vec2<FT> x = hs[i].a + FT(cross(hs[j].a - hs[i].a, hs[j].u) / cross(hs[i].u, hs[j].u)) * hs[i].u;
+      // x lies on lines i and j (sign 0 there, exactly; filtered numbers
+      // would have to evaluate x in GMP numbers to see it), so only the
+      // other half-planes are tested.
       bool inside = true;
-      for (const auto& h : hs)
-        if (sgn(cross(h.u, *x - h.a)) < 0) { inside = false; break; }
+      for (std::size_t k = 0; k < hs.size() && inside; ++k)
+        if (k != i && k != j && K::sign_cross(hs[k].u, x - hs[k].a) < 0) inside = false;
       if (!inside) continue;
-      const Rational hx = dot(up, *x);
-      if (!best || hx < best_h) best = *x, best_h = hx;
+      FT hx = dot(up, x);
+      if (!best || K::compare(hx, best_h) < 0) best = x, best_h = std::move(hx);
     }
   // All boundary lines parallel (a straight piece: v+ = v-, and its
   // auxiliary points on the same line) give no vertex; the region is then the
@@ -258,7 +266,7 @@ inline std::optional<Vec2<Rational>> lowest_point(const std::vector<HalfPlane<Ra
     for (const auto& h : hs) {
       bool inside = true;
       for (const auto& g : hs)
-        if (sgn(cross(g.u, h.a - g.a)) < 0) { inside = false; break; }
+        if (K::sign_cross(g.u, h.a - g.a) < 0) { inside = false; break; }
       if (inside) return h.a;
     }
   return best;
@@ -267,15 +275,18 @@ inline std::optional<Vec2<Rational>> lowest_point(const std::vector<HalfPlane<Ra
 /// The lowest point in direction `up` of the intersection of half-planes on
 /// the line through `b` in direction `up` (every cross(u, up) > 0, so the
 /// line enters the region once and stays in it): b + s up with the smallest
-/// s that satisfies every half-plane. Exact (ExactBackend).
-inline std::optional<Vec2<Rational>> lowest_point_on_line(const std::vector<HalfPlane<Rational>>& hs,
-                                                          const Vec2<Rational>& up, const Vec2<Rational>& b) {
-  std::optional<Rational> s;
+/// s that satisfies every half-plane. Exact in K's numbers.
+template <class K = ExactBackend>
+std::optional<Vec2<typename K::FT>> lowest_point_on_line(const std::vector<HalfPlane<typename K::FT>>& hs,
+                                                         const Vec2<typename K::FT>& up,
+                                                         const Vec2<typename K::FT>& b) {
+  using FT = typename K::FT;
+  std::optional<FT> s;
   for (const auto& h : hs) {
-    const Rational rate = cross(h.u, up);
-    if (sgn(rate) <= 0) return std::nullopt;  // up not strictly in the recession cone (rounded input only)
-    const Rational sh = -cross(h.u, b - h.a) / rate;
-    if (!s || sh > *s) s = sh;
+    const FT rate = cross(h.u, up);
+    if (K::compare(rate, FT(0)) <= 0) return std::nullopt;  // up not strictly in the recession cone (rounded input only)
+    FT sh = FT(-cross(h.u, b - h.a)) / rate;
+    if (!s || K::compare(sh, *s) > 0) s = std::move(sh);
   }
   if (!s) return std::nullopt;
   return b + *s * up;
@@ -309,18 +320,21 @@ inline std::optional<Vec2<Rational>> lowest_point_on_line(const std::vector<Half
 /// angles are O(w) and Lemma 7 holds; the tip also lies strictly between p_0
 /// and p_n along d, so they are strict vertices of the envelope (the shared
 /// endpoint test of step (2) can certify them).
-inline std::optional<Vec2<Rational>> tip_base(const std::vector<HalfPlane<Rational>>& hs, const Poly<Rational>& c,
-                                              const Vec2<Rational>& d, const Vec2<Rational>& up) {
-  const auto x = lowest_point(hs, up);
+template <class K = ExactBackend>
+std::optional<Vec2<typename K::FT>> tip_base(const std::vector<HalfPlane<typename K::FT>>& hs,
+                                             const Poly<typename K::FT>& c, const Vec2<typename K::FT>& d,
+                                             const Vec2<typename K::FT>& up) {
+  using FT = typename K::FT;
+  const auto x = lowest_point<K>(hs, up);
   if (!x) return std::nullopt;
   const std::size_t n = c.size() - 1;
-  const Rational lo = dot(d, c[0] + c[1]) / 2, hi = dot(d, c[n - 1] + c[n]) / 2, level = dot(d, *x);
-  Rational to;
-  if (level < lo) to = lo;
-  else if (level > hi) to = hi;
+  const FT lo = dot(d, c[0] + c[1]) / FT(2), hi = dot(d, c[n - 1] + c[n]) / FT(2), level = dot(d, *x);
+  FT to;
+  if (K::compare(level, lo) < 0) to = lo;
+  else if (K::compare(level, hi) > 0) to = hi;
   else return x;
   // A point on the bounding line d.b = to, then down or up along `up` to R.
-  return lowest_point_on_line(hs, up, *x + ((to - level) / dot(d, d)) * d);
+  return lowest_point_on_line<K>(hs, up, *x + FT((to - level) / dot(d, d)) * d);
 }
 
 /// lowest_point() with an interval filter: the same point (the first
@@ -447,34 +461,28 @@ inline std::optional<Vec2<Rational>> tip_base_filtered(const std::vector<HalfPla
   return exact_y(top);
 }
 
-/// The lowest point of R in B's numbers (computed exactly, then rounded).
-template <Backend B>
-std::optional<Vec2<typename B::FT>> lowest_point_of(const std::vector<HalfPlane<typename B::FT>>& hs,
-                                                    const Vec2<typename B::FT>& up) {
-  std::vector<HalfPlane<Rational>> e;
-  e.reserve(hs.size());
-  for (const auto& h : hs)
-    e.push_back({{B::to_rational(h.u.x), B::to_rational(h.u.y)}, {B::to_rational(h.a.x), B::to_rational(h.a.y)}});
-  const auto x = lowest_point(e, {B::to_rational(up.x), B::to_rational(up.y)});
-  if (!x) return std::nullopt;
-  return Vec2<typename B::FT>{B::from_rational(x->x), B::from_rational(x->y)};
-}
-
-/// tip_base() in B's numbers (computed exactly from B's numbers, then rounded).
+/// tip_base() on B's numbers, decided exactly with filtered numbers
+/// (LazyNumbers: intervals, GMP only for ties); the result is the exact
+/// point (ExactBackend) or, for a rounding backend, a double within the
+/// exact point's interval. (Built from Rationals it was
+/// 40 % of rbg/float on rational C.) Any such double is as good as the
+/// nearest one: the tip is raised above it by mu w^2/w_hat, and the net built
+/// on it is self-checked (Theorem 1's premise) as every float net is.
 template <Backend B>
 std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<typename B::FT>>& hs,
                                                 const Poly<typename B::FT>& c, const Vec2<typename B::FT>& d,
                                                 const Vec2<typename B::FT>& up) {
-  auto q = [](const Vec2<typename B::FT>& v) { return Vec2<Rational>{B::to_rational(v.x), B::to_rational(v.y)}; };
-  std::vector<HalfPlane<Rational>> e;
+  using L = LazyNumbers;
+  std::vector<HalfPlane<L::FT>> e;
   e.reserve(hs.size());
-  for (const auto& h : hs) e.push_back({q(h.u), q(h.a)});
-  Poly<Rational> ce;
+  for (const auto& h : hs) e.push_back({L::of(h.u), L::of(h.a)});
+  Poly<L::FT> ce;
   ce.reserve(c.size());
-  for (const auto& v : c) ce.push_back(q(v));
-  const auto x = tip_base(e, ce, q(d), q(up));
+  for (const auto& v : c) ce.push_back(L::of(v));
+  const auto x = tip_base<L>(e, ce, L::of(d), L::of(up));
   if (!x) return std::nullopt;
-  return Vec2<typename B::FT>{B::from_rational(x->x), B::from_rational(x->y)};
+  if constexpr (std::is_same_v<B, ExactBackend>) return Vec2<Rational>{L::exact(x->x), L::exact(x->y)};
+  else return Vec2<typename B::FT>{typename B::FT(L::approx(x->x)), typename B::FT(L::approx(x->y))};
 }
 
 /// Where the segment from `from` (outside or on the boundary of the region)
@@ -656,17 +664,28 @@ struct RbgConstruction {
       const FT w0 = B::norm(f.p.front() - f.p.back());
       const FT delta = ctx.mu * (w0 * w0 / p.w_hat);
       const bool vis = Id == ConstructionId::rbg_visibility;
-      auto row = std::is_same_v<B, ExactBackend> ? rbg::place_appendix<B>(f, delta, vis)
-                                                 : rbg::place_appendix_exactly<B>(f, delta, vis);
+      // Filtered numbers decide exactly and evaluate in GMP only ties (and,
+      // for the exact backend, the winning placement): the exact placement's
+      // numbers, or doubles within their intervals (lazy_numbers.hpp).
+      auto row = rbg::place_appendix_filtered<B>(f, delta, vis);
       if (row) {
         const V& n = f.axis.n;
         Placement pl{row->tip, std::move(row->q), row->d};
-        // A rounding backend keeps App. A's rounded net only if it still
-        // meets the premise of Theorem 1 (its q_i can lie within rounding of
-        // a narrow trimmed segment's ends); Sec. 3.3's is admissible too.
-        if ((!sec33 || B::compare(dot(n, pl.tip), dot(n, sec33->tip)) < 0) &&
-            (std::is_same_v<B, ExactBackend> || net_meets_premise(f, pl)))
-          return pl;
+        const bool lower = !sec33 || B::compare(dot(n, pl.tip), dot(n, sec33->tip)) < 0;
+        if (lower && std::is_same_v<B, ExactBackend>) return pl;
+        // A rounding backend keeps App. A's doubles only if their net meets
+        // the premise of Theorem 1 (q_i can lie within rounding of a narrow
+        // trimmed segment's ends); else the exact placement rounded once
+        // (every q_i inside by a margin of order delta), counted; else
+        // Sec. 3.3's, which is admissible too.
+        if (lower && net_meets_premise(f, pl)) return pl;
+        if (lower) {
+          if (ctx.appendix_exact_placements) ++*ctx.appendix_exact_placements;
+          if (auto ex = rbg::place_appendix_exactly<B>(f, delta, vis)) {
+            Placement pe{ex->tip, std::move(ex->q), ex->d};
+            if ((!sec33 || B::compare(dot(n, pe.tip), dot(n, sec33->tip)) < 0) && net_meets_premise(f, pe)) return pe;
+          }
+        }
       }
       if (sec33 && f.p.size() > 2 && ctx.sec33_placements) ++*ctx.sec33_placements;
     }

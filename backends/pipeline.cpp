@@ -220,7 +220,11 @@ class Mesher {
   /// stage (rbg_appendix_placement.hpp).
   void count_fallbacks() {
     if constexpr (C::id == ConstructionId::rbg_conepair || C::id == ConstructionId::rbg_visibility)
+    {
       ctx_.sec33_placements = &stage_->count("sec33_placements");
+      if constexpr (!std::is_same_v<B, ExactBackend>)
+        ctx_.appendix_exact_placements = &stage_->count("appendix_exact_placements");
+    }
   }
 
   // --- step (2)
@@ -356,6 +360,7 @@ class Mesher {
   // --- step (4)
   bool step4() {
     ctx_.sec33_placements = nullptr;  // step 4 rebuilds the placements step 1-2 counted
+    ctx_.appendix_exact_placements = nullptr;
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
     curved_nets_.resize(guards_.size() * m);

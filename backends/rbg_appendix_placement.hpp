@@ -66,15 +66,30 @@
 // Float: the same formulas in doubles; the net is self-checked as for rbg.
 #pragma once
 
+#include <concepts>
 #include <optional>
 #include <vector>
 
 #include "backends/backend_concept.hpp"
 #include "backends/exact_backend.hpp"
+#include "backends/lazy_numbers.hpp"
 #include "core/bezier.hpp"
 #include "core/vec2.hpp"
 
 namespace bguard::rbg {
+
+/// What the placement needs of a number system: the Backend concept's
+/// comparisons, predicates and norm (backend_concept.hpp), without curves.
+/// ExactBackend and FloatBackend model it, and so does LazyNumbers
+/// (lazy_numbers.hpp), with which place_appendix_filtered() runs it.
+template <class K>
+concept PlacementNumbers = requires(const typename K::FT& a, const Vec2<typename K::FT>& u) {
+  typename K::FT;
+  { K::compare(a, a) } -> std::same_as<int>;
+  { K::sign_dot(u, u) } -> std::same_as<int>;
+  { K::orientation(u, u, u) } -> std::same_as<int>;
+  { K::norm(u) } -> std::same_as<typename K::FT>;
+};
 
 /// s = a + b t on L(t).
 template <class FT>
@@ -91,7 +106,7 @@ struct Slab {
 };
 
 /// The frame x = p0 + s d + t n of one side.
-template <Backend B>
+template <PlacementNumbers B>
 struct LineFrame {
   using FT = typename B::FT;
   using V = Vec2<FT>;
@@ -106,7 +121,7 @@ struct LineFrame {
 /// Adds the half-plane cross(u, x - a) >= 0 to a slab; false if it is not
 /// of the kind described in the header (gamma <= 0: not produced by
 /// guardable pieces, except through rounding).
-template <Backend B>
+template <PlacementNumbers B>
 bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Vec2<typename B::FT>& u,
                    const Vec2<typename B::FT>& a) {
   using FT = typename B::FT;
@@ -130,7 +145,7 @@ FT eval(const Bound<FT>& b, const FT& t) {
 }
 
 /// max (want_max) or min of the bounds at t; nullopt if there are none.
-template <Backend B>
+template <PlacementNumbers B>
 std::optional<typename B::FT> extreme_at(const std::vector<Bound<typename B::FT>>& bs, const typename B::FT& t,
                                          bool want_max) {
   std::optional<typename B::FT> r;
@@ -145,7 +160,7 @@ std::optional<typename B::FT> extreme_at(const std::vector<Bound<typename B::FT>
 /// largest of the floor and, per (left, right) pair, the level where they
 /// cross. nullopt when the slab is empty or of zero width at every level;
 /// an engaged optional holding nullopt when nothing bounds it from below.
-template <Backend B>
+template <PlacementNumbers B>
 std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B::FT>& sl) {
   using FT = typename B::FT;
   std::optional<FT> lo = sl.floor;
@@ -168,7 +183,7 @@ std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B:
 /// The pieces of the upper (want_max) or lower envelope of bounds on
 /// [t0, inf): the start level of every piece after the first (its kinks),
 /// and the bound of every piece.
-template <Backend B>
+template <PlacementNumbers B>
 void envelope(const std::vector<Bound<typename B::FT>>& bs, const typename B::FT& t0, bool want_max,
               std::vector<typename B::FT>& kinks, std::vector<Bound<typename B::FT>>& pieces) {
   using FT = typename B::FT;
@@ -217,7 +232,7 @@ void envelope(const std::vector<Bound<typename B::FT>>& bs, const typename B::FT
 /// a region with linear bounds cannot include in general
 /// (tests/backends/test_rbg_appendix.cpp checks both directions).
 /// Each half-plane is cross(first, x - second) >= 0.
-template <Backend B>
+template <PlacementNumbers B>
 std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> visibility_halfplanes(const Poly<typename B::FT>& p,
                                                                                          std::size_t i) {
   std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> hs;
@@ -232,7 +247,7 @@ std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> visibility_ha
 }
 
 /// The tip and second row of one side.
-template <Backend B>
+template <PlacementNumbers B>
 struct SecondRow {
   Vec2<typename B::FT> tip;
   std::vector<Vec2<typename B::FT>> q;
@@ -250,7 +265,7 @@ struct SecondRow {
 /// 3 of 100 rational A instances got an element the verifier certifies
 /// irregular although its net passed the Theorem 1 self-check; see
 /// docs/design.md.)
-template <Backend B, class Frame>
+template <PlacementNumbers B, class Frame>
 std::optional<LineFrame<B>> line_frame(const Frame& f) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
@@ -265,7 +280,7 @@ std::optional<LineFrame<B>> line_frame(const Frame& f) {
 /// The App. A placement (header comment) for one side, or nullopt when no
 /// candidate is valid (the caller falls back to Sec. 3.3). `Frame` is the
 /// rbg side frame (construction_rbg.hpp: p, aux, vp, vm, avp, avm, axis).
-template <Backend B, class Frame>
+template <PlacementNumbers B, class Frame>
 std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT& delta, bool visibility) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
@@ -379,17 +394,29 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
   return best;
 }
 
-/// The exact copy of a side frame's inputs to place_appendix().
-struct ExactFrame {
-  Poly<Rational> p, aux;
-  Vec2<Rational> vp, vm, avp, avm;
+/// A copy of a side frame's inputs to place_appendix() in other numbers.
+template <class FT>
+struct FrameCopy {
+  Poly<FT> p, aux;
+  Vec2<FT> vp, vm, avp, avm;
   struct {
-    Vec2<Rational> d, n;
+    Vec2<FT> d, n;
   } axis;
 };
+using ExactFrame = FrameCopy<Rational>;
+
+template <class To, class Frame, class Conv>
+FrameCopy<To> copy_frame(const Frame& f, Conv conv) {
+  FrameCopy<To> e;
+  for (const auto& x : f.p) e.p.push_back(conv(x));
+  for (const auto& x : f.aux) e.aux.push_back(conv(x));
+  e.vp = conv(f.vp), e.vm = conv(f.vm), e.avp = conv(f.avp), e.avm = conv(f.avm);
+  e.axis.d = conv(f.axis.d), e.axis.n = conv(f.axis.n);
+  return e;
+}
 
 /// place_appendix() for a backend that rounds: computed exactly from the
-/// frame's numbers, then rounded to B (as lowest_point_of() does for
+/// frame's numbers, then rounded to B (as tip_base_of() does for
 /// Sec. 3.3). In doubles the kernel bounds, their crossings and the tip
 /// accumulate errors that push q_i onto or past the cones' boundaries (the
 /// self-check then fails: 14-75 % of the float runs on polynomial A-D);
@@ -398,15 +425,36 @@ struct ExactFrame {
 template <Backend B, class Frame>
 std::optional<SecondRow<B>> place_appendix_exactly(const Frame& f, const typename B::FT& delta, bool visibility) {
   using V = Vec2<typename B::FT>;
-  auto ex = [](const V& v) { return Vec2<Rational>{B::to_rational(v.x), B::to_rational(v.y)}; };
   auto back = [](const Vec2<Rational>& v) { return V{B::from_rational(v.x), B::from_rational(v.y)}; };
-  ExactFrame e;
-  for (const auto& x : f.p) e.p.push_back(ex(x));
-  for (const auto& x : f.aux) e.aux.push_back(ex(x));
-  e.vp = ex(f.vp), e.vm = ex(f.vm), e.avp = ex(f.avp), e.avm = ex(f.avm);
-  e.axis.d = ex(f.axis.d), e.axis.n = ex(f.axis.n);
+  const auto e = copy_frame<Rational>(f, [](const V& v) { return Vec2<Rational>{B::to_rational(v.x), B::to_rational(v.y)}; });
   const auto row = place_appendix<ExactBackend>(e, B::to_rational(delta), visibility);
   if (!row) return std::nullopt;
+  SecondRow<B> r;
+  r.tip = back(row->tip);
+  r.d = back(row->d);
+  for (const auto& q : row->q) r.q.push_back(back(q));
+  return r;
+}
+
+/// place_appendix() on the frame's exact values with filtered numbers
+/// (LazyNumbers): every decision is the exact one (so the same candidate
+/// wins as in place_appendix_exactly()), but only ties are evaluated in GMP
+/// numbers. The result: for ExactBackend the exact placement (the same
+/// rationals as place_appendix<ExactBackend>(): same formulas), for a
+/// rounding backend doubles within the intervals of the exact placement,
+/// which the caller certifies (Theorem 1's premise on the net) before use
+/// and replaces by place_appendix_exactly()'s where that fails.
+template <Backend B, class Frame>
+std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility) {
+  using V = Vec2<typename B::FT>;
+  using L = LazyNumbers;
+  const auto e = copy_frame<L::FT>(f, [](const V& v) { return L::of(v); });
+  const auto row = place_appendix<L>(e, L::of(delta), visibility);
+  if (!row) return std::nullopt;
+  auto back = [](const Vec2<L::FT>& v) {
+    if constexpr (std::is_same_v<B, ExactBackend>) return V{L::exact(v.x), L::exact(v.y)};
+    else return V{L::approx(v.x), L::approx(v.y)};
+  };
   SecondRow<B> r;
   r.tip = back(row->tip);
   r.d = back(row->d);
