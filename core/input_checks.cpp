@@ -533,9 +533,9 @@ bool has_common_zero(const Hodograph& h0, std::optional<Q>* exact_t, double* app
 /// Interval certificate: every bisected piece of N has its Bernstein
 /// coefficients in an open half-plane (so 0 is outside their hull). Returns
 /// yes / unknown (never no: that needs the exact decision).
-bool regular_certificate(Ctx& cx, const std::vector<V<Q>>& bern) {
+bool regular_certificate(Ctx& cx, Poly<I> start) {
   std::vector<std::pair<Poly<I>, int>> stack;
-  stack.push_back({to_i(bern), 0});
+  stack.push_back({std::move(start), 0});
   while (!stack.empty()) {
     auto [c, d] = std::move(stack.back());
     stack.pop_back();
@@ -549,6 +549,7 @@ bool regular_certificate(Ctx& cx, const std::vector<V<Q>>& bern) {
   }
   return true;
 }
+bool regular_certificate(Ctx& cx, const std::vector<V<Q>>& bern) { return regular_certificate(cx, to_i(bern)); }
 
 V<Q> point_at(const CurveData& c, const Q& t) {
   if (!c.rational) return evaluate(c.e, t);
@@ -556,8 +557,41 @@ V<Q> point_at(const CurveData& c, const Q& t) {
   return {Q(xy.x / w.x), Q(xy.y / w.x)};
 }
 
+/// A rational curve's N = X'W - XW' in intervals, straight from the
+/// homogeneous control points (degree 2n - 1, one above N's true degree: its
+/// leading terms cancel, and the elevated coefficients describe the same
+/// polynomial, which is all regular_certificate() needs). With
+/// X' = n sum_i (X_{i+1} - X_i) B_i^{n-1} and
+/// B_i^{n-1} B_j^n = C(n-1,i) C(n,j) / C(2n-1,i+j) B_{i+j}^{2n-1}:
+///   N_k = n sum_{i+j=k} C(n-1,i) C(n,j) / C(2n-1,k) ((X_{i+1}-X_i) W_j - X_j (W_{i+1}-W_i)).
+/// No GMP operation: the exact power-basis hodograph() is built only when
+/// the certificate fails (it was 15 % of rbg/float on rational C).
+Poly<I> rational_hodograph_intervals(const CurveData& c) {
+  const int n = int(c.hxy.size()) - 1;
+  const Poly<I> X = to_i(c.hxy);
+  std::vector<I> W(std::size_t(n) + 1);
+  for (int i = 0; i <= n; ++i) W[std::size_t(i)] = to_i(c.hw[std::size_t(i)].x);
+  const int m = 2 * n - 1;
+  auto binom = [](int a, int b) {  // exact in a double for the degrees bguard accepts
+    double r = 1;
+    for (int k = 1; k <= b; ++k) r = r * (a - b + k) / k;
+    return I(r);
+  };
+  Poly<I> N(std::size_t(m) + 1, V<I>{I(0), I(0)});
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const I f = I(n) * binom(n - 1, i) * binom(n, j) / binom(m, i + j);
+      const V<I> dX = X[std::size_t(i) + 1] - X[std::size_t(i)];
+      const I dW = W[std::size_t(i) + 1] - W[std::size_t(i)];
+      const V<I>& Xj = X[std::size_t(j)];
+      N[std::size_t(i + j)] = N[std::size_t(i + j)] + f * (W[std::size_t(j)] * dX - dW * Xj);
+    }
+  return N;
+}
+
 void check_regular(Ctx& cx, int i) {
   CurveData& c = cx.cd[i];
+  if (c.rational && !c.hxy.empty() && regular_certificate(cx, rational_hodograph_intervals(c))) return;
   const Hodograph h = hodograph(c);
   if (regular_certificate(cx, h.bern)) return;
   ++cx.st.exact_fallbacks;
