@@ -2,15 +2,20 @@
 // formulas they replace (docs/design.md, "Exact speed"): small-integer
 // combinations with shared gcds, the filtered lowest point and tip base of
 // the common region, Sec. 3.3's placement, the closed-form net, and the
-// straight elements' points. Random and degenerate inputs (ties, parallel
+// straight elements' points, and the filtered (lazy) numbers of the tip
+// base and of App. A's placements. Random and degenerate inputs (ties, parallel
 // and concurrent lines, shared denominators) against plain rational
 // arithmetic.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "backends/construction_rbg.hpp"
 #include "backends/exact_combination.hpp"
+#include "backends/float_backend.hpp"
+#include "backends/rbg_appendix_placement.hpp"
 #include "backends/straight_element.hpp"
 
 namespace bguard::test {
@@ -116,6 +121,20 @@ TEST(RbgFilteredRegion, LowestPointAndTipBaseEqualTheReference) {
     // d perpendicular to up (as the side frame's axis and normal) or not.
     const V d = rng() % 3 ? V{up.y, -up.x} : V{random_rational(rng, 20), random_rational(rng, 20)};
     ASSERT_EQ(rbg::tip_base_filtered(hs, c, d, up), rbg::tip_base(hs, c, d, up));
+    // Filtered numbers (LazyNumbers) decide as the exact ones and evaluate
+    // to the same point, ties (small integers: parallel and concurrent
+    // lines, vertices on the slab lines) included.
+    using L = LazyNumbers;
+    std::vector<rbg::HalfPlane<L::FT>> lhs;
+    for (const auto& h : hs) lhs.push_back({L::of(h.u), L::of(h.a)});
+    Poly<L::FT> lc;
+    for (const auto& v : c) lc.push_back(L::of(v));
+    const auto lazy = rbg::tip_base<L>(lhs, lc, L::of(d), L::of(up));
+    const auto exact = rbg::tip_base(hs, c, d, up);
+    ASSERT_EQ(lazy.has_value(), exact.has_value());
+    if (exact) {
+      ASSERT_EQ((V{L::exact(lazy->x), L::exact(lazy->y)}), *exact);
+    }
   }
 }
 
@@ -243,6 +262,64 @@ TEST(StraightElementExact, EqualsTheStepwiseSums) {
         }
     }
   }
+}
+
+/// App. A's placements with filtered numbers: on exact frames the same
+/// rationals as with Rational (so exact meshes are unchanged); on the float
+/// backend's frames the same decisions (candidate, second row size) as the
+/// exact placement of the frame's doubles, and doubles within LazyNumbers'
+/// relative precision of that placement's nearest doubles.
+TEST(RbgAppendixFiltered, EqualsTheExactPlacement) {
+  std::mt19937_64 rng(17);
+  int placed = 0, placed_float = 0;
+  for (OPoint o : {OPoint::midpoint, OPoint::p0}) {
+    ConstructionContext<B> ctx;
+    ctx.mu = Q(1, 100);
+    ctx.o_point = o;
+    for (const Piece<B>& p : random_pieces(rng, 250)) {
+      for (int side = 0; side < 2; ++side)
+        for (bool vis : {false, true}) {
+          const auto f = RbgConstruction<B>::frame(p, side, ctx);
+          if (!f) continue;
+          const Q w0 = B::norm(f->p.front() - f->p.back());
+          const Q delta = ctx.mu * (w0 * w0 / p.w_hat);
+          const auto ref = rbg::place_appendix<B>(*f, delta, vis);
+          const auto got = rbg::place_appendix_filtered<B>(*f, delta, vis);
+          ASSERT_EQ(got.has_value(), ref.has_value());
+          if (ref) {
+            ++placed;
+            ASSERT_EQ(got->tip, ref->tip);
+            ASSERT_EQ(got->q, ref->q);
+            ASSERT_EQ(got->d, ref->d);
+          }
+          // The float backend's frame of the same piece (its rounded numbers).
+          Piece<FloatBackend> pf;
+          for (const auto& v : p.c) pf.c.push_back({nearest_double(v.x), nearest_double(v.y)});
+          for (const auto& w : p.w) pf.w.push_back(nearest_double(w));
+          const ConstructionContext<FloatBackend> fctx{nearest_double(ctx.mu), o};
+          const auto ff = RbgConstruction<FloatBackend>::frame(pf, side, fctx);
+          if (!ff) continue;
+          const double fw0 = FloatBackend::norm(ff->p.front() - ff->p.back());
+          const double fdelta = fctx.mu * (fw0 * fw0 / nearest_double(p.w_hat));
+          const auto fex = rbg::place_appendix_exactly<FloatBackend>(*ff, fdelta, vis);
+          const auto fgot = rbg::place_appendix_filtered<FloatBackend>(*ff, fdelta, vis);
+          ASSERT_EQ(fgot.has_value(), fex.has_value());
+          if (!fex) continue;
+          ++placed_float;
+          ASSERT_EQ(fgot->q.size(), fex->q.size());
+          auto err = [&](const Vec2<double>& a, const Vec2<double>& b) { return FloatBackend::norm(a - b) / fw0; };
+          double e = err(fgot->tip, fex->tip);
+          for (std::size_t i = 0; i < fex->q.size(); ++i) e = std::max(e, err(fgot->q[i], fex->q[i]));
+          // Within LazyNumbers' relative precision of the coordinates (and far
+          // inside the placement's margin, of order delta).
+          const double size = std::max({std::fabs(fex->tip.x), std::fabs(fex->tip.y), 1e-300});
+          ASSERT_LE(e * fw0, 4 * LazyNumbers::kRelativePrecision * std::max(size, FloatBackend::norm(fex->q.front())));
+          ASSERT_LT(e * fw0, 1e-3 * fdelta);
+        }
+    }
+  }
+  EXPECT_GT(placed, 100);
+  EXPECT_GT(placed_float, 100);
 }
 
 }  // namespace

@@ -115,6 +115,10 @@ TEST(InputChecks, RationalCurves) {
       {{P(2, 0), P(3, 1), P(3, 2), P(2, 3)}, {q(1), q(5), q("1/7"), q(2)}},
   }));
   EXPECT_TRUE(ok.ok()) << dump(ok);
+  // Both are certified regular by the interval hodograph (X'W - XW' in
+  // Bernstein form of degree 2n - 1, no GMP operation): no exact fallback
+  // in (a). The arc crossing test below still needs exact fallbacks.
+  EXPECT_EQ(ok.stats.exact_fallbacks, 0u);
   // Rational with p0 == p1: c'(0) = n w1/w0 (p1 - p0) = 0.
   const auto irr = check_input_assumptions(make({{{P(0, 0), P(0, 0), P(1, 1)}, {q(1), q(3), q(1)}}}));
   ASSERT_EQ(irr.violations.size(), 1u) << dump(irr);
@@ -124,6 +128,15 @@ TEST(InputChecks, RationalCurves) {
   const auto eq = check_input_assumptions(make({{{P(0, 0), P(1, 1), P(0, 1), P(1, 0)}, {q(2), q(2), q(2), q(2)}}}));
   ASSERT_EQ(eq.violations.size(), 1u) << dump(eq);
   EXPECT_EQ(eq.violations[0].where, "at t = 1/2 (x = 0.5, y = 0.75)");
+  // Weights (1, c, c^2, c^3) on the same poles reparametrise the curve by
+  // t -> c t / (1 - t + c t): with c = 2 the cusp at 1/2 moves to t = 1/3,
+  // a genuinely rational cusp that the interval hodograph cannot certify;
+  // the exact decision locates it (Sturm bisection: 1/3 is not dyadic and
+  // the square-free common factor is not linear).
+  const auto mob = check_input_assumptions(make({{{P(0, 0), P(1, 1), P(0, 1), P(1, 0)}, {q(1), q(2), q(4), q(8)}}}));
+  ASSERT_EQ(mob.violations.size(), 1u) << dump(mob);
+  EXPECT_EQ(mob.violations[0].kind, ViolationKind::irregular);
+  EXPECT_EQ(mob.violations[0].where.rfind("near t = 0.333333333333333", 0), 0u) << mob.violations[0].where;
   // A rational arc crossing a line exactly.
   const auto cr = check_input_assumptions(make({
       {{P(1, 0), P(1, 1), P(0, 1)}, {q(1), q(3), q(1)}},
