@@ -48,9 +48,10 @@ struct Piece {
   std::vector<FT> w;         ///< weights of c, empty for a polynomial piece (RBG Def. 2)
   typename B::CurveCompanion companion{};  ///< what B keeps to construct the halves (backend_concept.hpp)
   /// Rational pieces: the exact homogeneous restriction of the input curve
-  /// (degree n - 1); c and w are its unit-end-weight form (core/rational_bezier.hpp),
-  /// in B's numbers. Bisection works on this exact form (RBG eqs. 2-3).
-  std::optional<HomogeneousCurve> hom;
+  /// (degree n - 1), in integers up to a positive factor; c and w are its
+  /// unit-end-weight form (core/rational_bezier.hpp), in B's numbers.
+  /// Bisection works on this exact form (RBG eqs. 2-3) without divisions.
+  std::optional<IntegralHomogeneousCurve> hom;
   bool guard_left = true, guard_right = true;  ///< sides that get a guarding triangle
   FT w_hat{};                ///< the curve's initial width (Sec. 3.2), fixed during step (2)
   // Filled by the construction's make_guarded():
@@ -102,10 +103,22 @@ void set_rational_form(Piece<B>& p, const RationalPoly<Rational>& f) {
   for (const auto& v : f.p) p.c.push_back({B::from_rational(v.x), B::from_rational(v.y)});
   for (const auto& x : f.w) p.w.push_back(B::from_rational(x));
 }
-/// The same, computing the form from p.hom.
+/// The same, computing the form from p.hom: reduced fractions for exact
+/// numbers; for doubles the nearest double of each unreduced fraction (the
+/// same doubles, without a gcd).
 template <Backend B>
 void set_rational_form(Piece<B>& p) {
-  set_rational_form(p, unit_end_weight_form(*p.hom));
+  if constexpr (std::is_same_v<typename B::FT, double>) {
+    const UnitEndWeightFractions f = unit_end_weight_fractions(*p.hom);
+    p.c.clear();
+    p.w.clear();
+    for (std::size_t k = 0; k < f.pw.size(); ++k) {
+      p.c.push_back({nearest_double(f.px[k], f.pw[k]), nearest_double(f.py[k], f.pw[k])});
+      p.w.push_back(k == 0 || k + 1 == f.pw.size() ? 1.0 : nearest_double(f.pw[k], f.scale));
+    }
+  } else {
+    set_rational_form(p, unit_end_weight_form(*p.hom));
+  }
 }
 
 /// Computes guards, envelope and box of a guardable piece. Precondition:

@@ -162,7 +162,7 @@ class Mesher {
       InputCurve& r = as_rounded.curves[k];
       r.weights.clear();
       if (hom_curves_[k]) {
-        roots[k].hom = *hom_curves_[k];
+        roots[k].hom = integral(*hom_curves_[k]);
         set_rational_form(roots[k], exact_forms_[k]);
         for (std::size_t i = 0; i < roots[k].w.size(); ++i) {
           r.weights.push_back(B::to_rational(roots[k].w[i]));

@@ -57,8 +57,14 @@ double nearest_double(const Rational& q, bool* exact) {
     if (exact_double(q, &d)) return d;
   }
   if (exact) *exact = false;
-  mpz_class a = abs(q.get_num());
-  const mpz_class& b = q.get_den();
+  return nearest_double(q.get_num(), q.get_den());
+}
+
+double nearest_double(const mpz_class& num, const mpz_class& den) {
+  const int s = sgn(num) * sgn(den);
+  if (s == 0) return 0.0;
+  mpz_class a = abs(num);
+  const mpz_class b = abs(den);
   // E = floor(log2(a / b)): 2^E <= a/b < 2^(E+1).
   long e = long(mpz_sizeinbase(a.get_mpz_t(), 2)) - long(mpz_sizeinbase(b.get_mpz_t(), 2));
   {
@@ -70,12 +76,12 @@ double nearest_double(const Rational& q, bool* exact) {
   // Scale so that the integer part is the 53-bit significand (normal range)
   // or the multiple of 2^-1074 (subnormal range), then round the remainder.
   const long k = e >= -1022 ? 52 - e : 1074;
-  mpz_class num = a, den = b;
-  if (k >= 0) num <<= k; else den <<= -k;
+  mpz_class sn = a, sd = b;
+  if (k >= 0) sn <<= k; else sd <<= -k;
   mpz_class m, r;
-  mpz_fdiv_qr(m.get_mpz_t(), r.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  mpz_fdiv_qr(m.get_mpz_t(), r.get_mpz_t(), sn.get_mpz_t(), sd.get_mpz_t());
   r <<= 1;
-  const int c = cmp(r, den);
+  const int c = cmp(r, sd);
   if (c > 0 || (c == 0 && mpz_odd_p(m.get_mpz_t()))) m += 1;
   // m <= 2^53 is a double; the scaling is exact (or overflows to inf when
   // rounding carried 2^1024 - 2^970 and more up to 2^1024).

@@ -33,6 +33,9 @@ bool exact_double(const Rational& q, double* out = nullptr);
 /// the exact construction was. Exact doubles come back unchanged; `exact`
 /// (optional) tells whether q was one.
 double nearest_double(const Rational& q, bool* exact = nullptr);
+/// The nearest double of num / den (den != 0), ties to even, without
+/// reducing the fraction first (no gcd).
+double nearest_double(const mpz_class& num, const mpz_class& den);
 
 /// Shortest decimal text that reads back as exactly v (std::to_chars).
 std::string double_to_string(double v);

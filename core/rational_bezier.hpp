@@ -73,4 +73,38 @@ RationalPoly<Rational> euclidean(const HomogeneousCurve& h);
 /// The same curve traversed backwards.
 HomogeneousCurve reversed(HomogeneousCurve h);
 
+/// Homogeneous control points with integer coordinates, up to a positive
+/// common factor: (x_i, y_i, w_i) = D (w_i x_i, w_i y_i, w_i) of a
+/// HomogeneousCurve for some D > 0. A positive factor does not change the
+/// curve (RBG Def. 2: numerator and denominator scale alike), so bisection
+/// needs no division: de Casteljau with sums, every point then multiplied by
+/// the power of two that gives all of them the same factor, and no gcd (only
+/// a common power of two is shifted out). The meshing pipeline bisects
+/// rational pieces in this form (backends/piece.hpp); its unit-end-weight
+/// form is the same as the HomogeneousCurve's (the form is invariant under
+/// the factor), reduced once per number.
+struct IntegralHomogeneousCurve {
+  std::vector<mpz_class> x, y, w;
+  std::size_t degree() const { return w.empty() ? 0 : w.size() - 1; }
+};
+
+/// The integral form of h (the lcm of its denominators as the factor).
+IntegralHomogeneousCurve integral(const HomogeneousCurve& h);
+
+/// Bisection at t = 1/2 (left, right), each half with its own factor.
+std::pair<IntegralHomogeneousCurve, IntegralHomogeneousCurve> bisect(const IntegralHomogeneousCurve& h);
+
+/// The numerators and common denominators of the unit-end-weight form of h:
+/// point k is (px_k / pw_k, py_k / pw_k), weight k is pw_k / scale
+/// (unit_end_weight_form() of any HomogeneousCurve that h is a multiple of,
+/// as fractions that are not reduced).
+struct UnitEndWeightFractions {
+  std::vector<mpz_class> px, py, pw;
+  mpz_class scale;
+};
+UnitEndWeightFractions unit_end_weight_fractions(const IntegralHomogeneousCurve& h);
+
+/// unit_end_weight_form() of h, reduced.
+RationalPoly<Rational> unit_end_weight_form(const IntegralHomogeneousCurve& h);
+
 }  // namespace bguard

@@ -159,7 +159,7 @@ std::vector<Piece<B>> random_pieces(std::mt19937_64& rng, int count) {
     }
     Piece<B> piece;
     if (rational) {
-      piece.hom = homogeneous(curve);
+      piece.hom = integral(homogeneous(curve));
       set_rational_form(piece);
     } else {
       piece.c = curve.poles;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/rational.hpp"
+#include "core/rational_bezier.hpp"
 
 using namespace bguard;
 
@@ -93,4 +94,56 @@ TEST(Rational, NearestDoubleTellsWhetherItWasExact) {
   EXPECT_FALSE(exact);
   EXPECT_EQ(nearest_double(Rational(0), &exact), 0.0);
   EXPECT_TRUE(exact);
+}
+
+TEST(Rational, NearestDoubleOfUnreducedFractions) {
+  // nearest_double(num, den) without a gcd: the same double as of the
+  // reduced rational, signs on either part, common factors of any size.
+  std::mt19937_64 rng(3);
+  for (int round = 0; round < 20000; ++round) {
+    mpz_class n = 0, d = 0, f = 1;
+    for (int i = 0, bits = 1 + int(rng() % 150); i < bits; ++i) n = 2 * n + int(rng() & 1);
+    for (int i = 0, bits = 1 + int(rng() % 150); i < bits; ++i) d = 2 * d + int(rng() & 1);
+    for (int i = 0, bits = int(rng() % 80); i < bits; ++i) f = 2 * f + int(rng() & 1);
+    if (d == 0) d = 1;
+    if (rng() & 1) n = -n;
+    if (rng() & 1) d = -d;
+    Rational q(n, d);
+    q.canonicalize();
+    ASSERT_EQ(nearest_double(mpz_class(n * f), mpz_class(d * f)), nearest_double(q));
+  }
+  EXPECT_EQ(nearest_double(mpz_class(0), mpz_class(-7)), 0.0);
+  EXPECT_EQ(nearest_double(mpz_class(6), mpz_class(-4)), -1.5);
+}
+
+TEST(RationalBezier, IntegralHomogeneousFormBisectsAsTheRationalOne) {
+  // The pipeline's division-free form: bisection and the unit-end-weight
+  // form give the same reduced rationals as HomogeneousCurve's, at every
+  // depth, for weights and points with unrelated denominators.
+  std::mt19937_64 rng(9);
+  for (int round = 0; round < 200; ++round) {
+    InputCurve c;
+    const int n = 1 + int(rng() % 4);
+    for (int i = 0; i <= n; ++i) {
+      c.poles.push_back({Rational(long(rng() % 2001) - 1000, 1 + long(rng() % 97)),
+                         Rational(long(rng() % 2001) - 1000, 1 + long(rng() % 89))});
+      c.weights.push_back(Rational(1 + long(rng() % 1000), 1 + long(rng() % 113)));
+    }
+    for (auto& p : c.poles) p.x.canonicalize(), p.y.canonicalize();
+    for (auto& w : c.weights) w.canonicalize();
+    HomogeneousCurve h = homogeneous(c);
+    IntegralHomogeneousCurve g = integral(h);
+    for (int depth = 0; depth < 8; ++depth) {
+      const RationalPoly<Rational> a = unit_end_weight_form(h), b = unit_end_weight_form(g);
+      ASSERT_EQ(a.p, b.p);
+      ASSERT_EQ(a.w, b.w);
+      const UnitEndWeightFractions f = unit_end_weight_fractions(g);
+      for (std::size_t k = 0; k < a.p.size(); ++k) ASSERT_EQ(nearest_double(f.px[k], f.pw[k]), nearest_double(a.p[k].x));
+      const bool left = rng() & 1;
+      auto [hl, hr] = bisect(h);
+      auto [gl, gr] = bisect(g);
+      h = left ? hl : hr;
+      g = left ? gl : gr;
+    }
+  }
 }
