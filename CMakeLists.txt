@@ -31,6 +31,7 @@ add_subdirectory(backends)
 add_subdirectory(verify)
 add_subdirectory(datasets_gen)
 add_subdirectory(harness)
+add_subdirectory(io)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)

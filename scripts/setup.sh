@@ -22,9 +22,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 
-# Python side (reports/): pandas + matplotlib from PyPI.
+# Python side (reports/): pandas + matplotlib from PyPI; gmsh, meshio, vtk for the export tests.
 if [ -f reports/requirements.txt ]; then
-  if ! python3 -c 'import pandas, matplotlib, numpy, pytest' 2>/dev/null; then
+  if ! python3 -c 'import pandas, matplotlib, numpy, pytest, gmsh, meshio, vtk' 2>/dev/null; then
     echo "[setup] installing Python packages from reports/requirements.txt"
     python3 -m pip install -q -r reports/requirements.txt || \
       python3 -m pip install -q --break-system-packages -r reports/requirements.txt
