@@ -2,7 +2,7 @@
 VTK's Python package, meshio), on meshes made by `bguard mesh` from small
 generated inputs: polynomial A-style loops of degree 1 to 10, BG Fig. 17
 (boundary, interface and feature curves), rational RBG Fig. 8 (closed) and
-RBG Fig. 7 (bbox). Each client test skips with a message when the client is
+RBG Fig. 7 (bbox); exact meshes, and float-backend ones of A3 and RBG Fig. 8. Each client test skips with a message when the client is
 not installed (scripts/setup.sh installs all three from reports/requirements.txt).
 
 The reference for every comparison is the exact Bezier map of the mesh JSON,
@@ -42,19 +42,22 @@ def work(tmp_path_factory):
     d = tmp_path_factory.mktemp("export")
     cases = {}
 
-    def add(name, curves):
+    def add(name, curves, backend="exact"):
         mesh = d / f"{name}.mesh.json"
-        bguard("mesh", curves, "-o", mesh)
-        bguard("verify", mesh, "--curves", curves)  # certified: regular, conforming, C0, partition
+        bguard("mesh", curves, "-o", mesh, "--backend", backend)
+        # Certified: regular, conforming (float: to the rounded curves), C0, partition.
+        bguard("verify", mesh, "--curves", curves, *(["--conformance", "rounded"] if backend == "float" else []))
         cases[name] = (str(mesh), str(curves), load_mesh(mesh))
 
     for n in DEGREES:
         bguard("gen", "A", "--count", 1, "--degree", n, "--curves", 6, "--out", d / f"A{n}", "--quiet")
         add(f"A{n}", d / f"A{n}" / "A_0000.json")
+    add("A3float", d / "A3" / "A_0000.json", backend="float")
     bguard("gen", "bg-fig17", "--out", d / "f17", "--quiet")
     add("fig17", d / "f17" / "bg-fig17.json")
     bguard("gen", "rbg-fig8", "--out", d / "r8", "--quiet")
     add("rbg8", d / "r8" / "rbg-fig8.json")
+    add("rbg8float", d / "r8" / "rbg-fig8.json", backend="float")
     bguard("gen", "rbg-fig7", "--out", d / "r7", "--quiet")
     add("rbg7", d / "r7" / "rbg-fig7_w1221.json")
     return d, cases
@@ -144,7 +147,7 @@ def export(work, name, to, *extra, expect=0):
     return out, r
 
 
-@pytest.mark.parametrize("name", [f"A{n}" for n in DEGREES] + ["fig17"])
+@pytest.mark.parametrize("name", [f"A{n}" for n in DEGREES] + ["fig17", "A3float"])
 def test_gmsh_nodes_are_the_bezier_map_at_gmshs_reference_nodes(work, name):
     mesh = work[1][name][2]
     n = mesh["n"]
@@ -392,7 +395,7 @@ def vtk_cells(path):
     return vtk, r.GetOutput()
 
 
-@pytest.mark.parametrize("name", [f"A{n}" for n in DEGREES] + ["fig17", "rbg8", "rbg7"])
+@pytest.mark.parametrize("name", [f"A{n}" for n in DEGREES] + ["fig17", "A3float", "rbg8", "rbg8float", "rbg7"])
 def test_vtk_bezier_cells_evaluate_to_bguards_map(work, name):
     mesh = work[1][name][2]
     n = mesh["n"]
