@@ -10,6 +10,8 @@ DEB_PACKAGES=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev libjemalloc-dev
   python3 python3-pip
+  # shared libraries that the gmsh and vtk wheels (export tests) load
+  libgl1 libglu1-mesa libxrender1 libxcursor1 libxft2 libxinerama1 libfontconfig1 libgomp1
 )
 missing=()
 for p in "${DEB_PACKAGES[@]}"; do
