@@ -10,6 +10,8 @@ DEB_PACKAGES=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev libjemalloc-dev
   python3 python3-pip
+  # shared libraries that the gmsh and vtk wheels (export tests) load
+  libgl1 libglu1-mesa libxrender1 libxcursor1 libxft2 libxinerama1 libfontconfig1 libgomp1
 )
 missing=()
 for p in "${DEB_PACKAGES[@]}"; do
@@ -22,9 +24,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 
-# Python side (reports/): pandas + matplotlib from PyPI.
+# Python side (reports/): pandas + matplotlib from PyPI; gmsh, meshio, vtk for the export tests.
 if [ -f reports/requirements.txt ]; then
-  if ! python3 -c 'import pandas, matplotlib, numpy, pytest' 2>/dev/null; then
+  if ! python3 -c 'import pandas, matplotlib, numpy, pytest, gmsh, meshio, vtk' 2>/dev/null; then
     echo "[setup] installing Python packages from reports/requirements.txt"
     python3 -m pip install -q -r reports/requirements.txt || \
       python3 -m pip install -q --break-system-packages -r reports/requirements.txt
