@@ -19,6 +19,7 @@ void usage(std::FILE* out) {
                "  gen     DATASET --count K --seed S --out DIR ...   (bguard gen --list)\n"
                "  bench   run|merge ...\n"
                "  report  RESULTS_DIR... --out REPORT_DIR\n"
+               "  import  svg FILE.svg | font FONT --glyph G   -o CURVES.json (SVG is also read directly)\n"
                "exit codes: 0 ok, 1 mesh invalid/undecided (verify), 2 usage, 3 invalid input,\n"
                "            4 meshing step failed, 5 I/O error, 6 internal error\n");
 }
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (cmd == "gen") return bguard::cli::run_gen(argc - 1, argv + 1);
     if (cmd == "bench") return bguard::cli::run_bench(argc - 1, argv + 1);
     if (cmd == "report") return bguard::cli::run_report(argc - 1, argv + 1);
+    if (cmd == "import") return bguard::cli::run_import(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bguard %s: internal error: %s\n", cmd.c_str(), e.what());
     return bguard::kExitInternal;

@@ -6,6 +6,7 @@
 
 #include "core/file_io.hpp"
 #include "core/json_number.hpp"
+#include "core/svg_import.hpp"
 
 namespace bguard {
 
@@ -183,6 +184,15 @@ CurveSet parse_curves(const std::string& text, const std::string& source) {
 }
 
 CurveSet read_curves(const std::string& path) {
+  // SVG wherever curves are read: its filled region (bguard import svg with
+  // the defaults), refused when anything of the drawing would be left out.
+  if (has_svg_extension(path)) {
+    ImportResult r = import_svg(path, SvgOptions{}, /*run_input_checks=*/false);
+    if (r.notes.has_warnings())
+      throw InputError(path, -1, "", "SVG with features bguard does not read (" + r.notes.lines().front() +
+                                         "): import it with `bguard import svg`, which reports and leaves them out");
+    return std::move(r.set);
+  }
   const std::string text = read_file(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, -1, "", "empty file");
   return parse_curves(text, path);

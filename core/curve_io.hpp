@@ -8,6 +8,9 @@
 //  * bguard's own versioned form {"format": "bguard-curves", "version": 1, ...}
 //    with a domain mode and per-curve roles.
 // A number is a JSON number (the exact double it denotes) or a string "p/q"/"p".
+// A file named *.svg is read as SVG (core/svg_import.hpp): its filled region,
+// refused when part of the drawing would be left out (`bguard import svg`
+// reports such parts and leaves them out instead).
 #pragma once
 
 #include <string>
@@ -27,7 +30,8 @@ inline constexpr double kMinNonzeroCoordinate = 1e-100;
 /// Parses JSON text. `source` names the file in messages. Throws InputError.
 CurveSet parse_curves(const std::string& text, const std::string& source);
 
-/// Reads and parses a file. Throws IoError (unreadable) or InputError.
+/// Reads and parses a file (JSON, or SVG by its .svg name). Throws IoError
+/// (unreadable) or InputError.
 CurveSet read_curves(const std::string& path);
 
 /// Writes `set` in bguard-curves v1 form (lossless numbers).

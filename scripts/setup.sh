@@ -10,6 +10,8 @@ DEB_PACKAGES=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev libjemalloc-dev
   python3 python3-pip
+  libxml2-dev libfreetype-dev                              # bguard import svg|font (docs/formats.md)
+  fonts-dejavu-core fonts-urw-base35                      # TrueType and CFF fonts for the import tests
 )
 missing=()
 for p in "${DEB_PACKAGES[@]}"; do

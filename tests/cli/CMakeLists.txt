@@ -1,4 +1,4 @@
-add_executable(test_cli test_cli_mesh.cpp)
+add_executable(test_cli test_cli_mesh.cpp test_cli_import.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE BGUARD_BINARY="$<TARGET_FILE:bguard>" BGUARD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_cli bguard)

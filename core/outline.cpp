@@ -1,0 +1,344 @@
+#include "core/outline.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "core/curve_io.hpp"
+#include "core/errors.hpp"
+#include "core/input_checks.hpp"
+#include "core/rational_bezier.hpp"
+
+namespace bguard {
+
+const char* to_string(FillRule r) { return r == FillRule::nonzero ? "nonzero" : "evenodd"; }
+
+void ImportNotes::add(const std::string& kind, const std::string& where, bool warning) {
+  Entry& e = kinds[kind];
+  if (e.count++ == 0) e.first = where;
+  e.warning = e.warning || warning;
+}
+
+bool ImportNotes::has_warnings() const {
+  return std::any_of(kinds.begin(), kinds.end(), [](const auto& k) { return k.second.warning; });
+}
+
+std::vector<std::string> ImportNotes::lines() const {
+  std::vector<std::string> out;
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& [kind, e] : kinds)
+      if (e.warning == (pass == 0))
+        out.push_back(std::string(e.warning ? "warning: " : "note: ") + std::to_string(e.count) + " x " + kind +
+                      " (first: " + e.first + ")");
+  return out;
+}
+
+namespace {
+
+HomogeneousCurve to_homogeneous(const OutlineSegment& s) {
+  HomogeneousCurve h;
+  h.xy = s.poles;
+  h.w.assign(s.poles.size(), Rational(1));
+  if (!s.weights.empty())
+    for (std::size_t i = 0; i < s.poles.size(); ++i) {
+      h.xy[i] = {Rational(s.poles[i].x * s.weights[i]), Rational(s.poles[i].y * s.weights[i])};
+      h.w[i] = s.weights[i];
+    }
+  return h;
+}
+
+bool is_polynomial(const OutlineSegment& s) {
+  return s.weights.empty() ||
+         std::all_of(s.weights.begin(), s.weights.end(), [&](const Rational& w) { return w == s.weights.front(); });
+}
+
+bool box_excludes(const Poly<Rational>& c, const Vec2<Rational>& q) {
+  bool lx = true, gx = true, ly = true, gy = true;
+  for (const auto& p : c) {
+    lx = lx && q.x < p.x;
+    gx = gx && q.x > p.x;
+    ly = ly && q.y < p.y;
+    gy = gy && q.y > p.y;
+  }
+  return lx || gx || ly || gy;
+}
+
+/// Appends a polygon homotopic to the segment in the plane minus q: the
+/// control polygons of sub-segments whose control boxes exclude q (a rational
+/// segment with positive weights lies in its control hull, so the straight
+/// homotopy to its control polygon stays in the box).
+bool homotopic_polygon(const HomogeneousCurve& h, const Vec2<Rational>& q, int depth, int max_depth,
+                       std::vector<Vec2<Rational>>& out) {
+  const Poly<Rational> p = euclidean_points(h);
+  if (box_excludes(p, q)) {
+    out.insert(out.end(), p.begin(), p.end() - 1);  // the last point starts the next segment
+    return true;
+  }
+  if (depth >= max_depth) return false;
+  auto [l, r] = bisect(h);
+  return homotopic_polygon(l, q, depth + 1, max_depth, out) && homotopic_polygon(r, q, depth + 1, max_depth, out);
+}
+
+/// Integral of x dy over a polynomial Bézier segment (Bernstein products).
+Rational integral_x_dy(const Poly<Rational>& c) {
+  const int n = int(c.size()) - 1;
+  Rational sum = 0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Rational dy = c[j + 1].y - c[j].y;
+      if (dy == 0 || c[i].x == 0) continue;
+      sum += c[i].x * dy * binomial(n, i) * binomial(n - 1, j) / (binomial(2 * n - 1, i + j) * 2);
+    }
+  return sum * n;
+}
+
+/// Area of the convex hull of the points (monotone chain, exact).
+Rational hull_area(Poly<Rational> p) {
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return 0;
+  std::vector<Vec2<Rational>> h(2 * p.size());
+  std::size_t k = 0;
+  auto turn = [](const Vec2<Rational>& o, const Vec2<Rational>& a, const Vec2<Rational>& b) {
+    return sgn(Rational((a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)));
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  Rational a = 0;
+  for (std::size_t i = 0; i + 1 < k; ++i) a += h[i].x * h[i + 1].y - h[i + 1].x * h[i].y;
+  return abs(a) / 2;
+}
+
+bool point_like(const OutlineSegment& s) {
+  return std::all_of(s.poles.begin(), s.poles.end(), [&](const auto& p) { return p == s.poles.front(); });
+}
+
+bool admissible(const Rational& v) {
+  static const Rational hi = *parse_decimal("1e100"), lo = *parse_decimal("1e-100");
+  return v == 0 || (abs(v) <= hi && abs(v) >= lo);
+}
+
+bool fills(FillRule rule, int w) { return rule == FillRule::nonzero ? w != 0 : (w % 2 != 0); }
+
+}  // namespace
+
+bool winding_number(const Vec2<Rational>& q, const std::vector<OutlineSegment>& chain, int& w, int max_depth) {
+  Poly<Rational> all;
+  for (const auto& s : chain) all.insert(all.end(), s.poles.begin(), s.poles.end());
+  w = 0;
+  if (all.empty() || box_excludes(all, q)) return true;
+  std::vector<Vec2<Rational>> poly;
+  for (const auto& s : chain)
+    if (!homotopic_polygon(to_homogeneous(s), q, 0, max_depth, poly)) return false;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % poly.size()];
+    const int o = sgn(Rational((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x)));
+    if (a.y <= q.y && b.y > q.y && o > 0) ++w;
+    else if (b.y <= q.y && a.y > q.y && o < 0) --w;
+  }
+  return true;
+}
+
+int orientation(const std::vector<OutlineSegment>& chain, int max_rounds) {
+  // Green: area = sum of the integrals of x dy. Polynomial segments exactly;
+  // a rational segment contributes its chord's integral plus the signed area
+  // between chord and curve, which lies in [-H, H] for H its control hull's
+  // area (the region lies in the hull). Bisection shrinks H (by about 1/8 per
+  // bisection for a conic arc) until the sign is certain.
+  Rational exact = 0;
+  std::vector<HomogeneousCurve> rational;
+  for (const auto& s : chain) {
+    if (is_polynomial(s)) exact += integral_x_dy(s.poles);
+    else rational.push_back(to_homogeneous(s));
+  }
+  for (int round = 0;; ++round) {
+    Rational known = exact, slack = 0;
+    for (const auto& h : rational) {
+      const Poly<Rational> p = euclidean_points(h);
+      known += (p.front().x + p.back().x) * (p.back().y - p.front().y) / 2;
+      slack += hull_area(p);
+    }
+    if (known > slack) return 1;
+    if (known < -slack) return -1;
+    if (rational.empty() || round >= max_rounds) return 0;
+    std::vector<HomogeneousCurve> next;
+    next.reserve(2 * rational.size());
+    for (const auto& h : rational) {
+      auto [l, r] = bisect(h);
+      next.push_back(std::move(l));
+      next.push_back(std::move(r));
+    }
+    rational = std::move(next);
+  }
+}
+
+ImportResult outline_to_curves(const std::vector<Shape>& shapes, const std::string& source, const OutlineOptions& opt) {
+  ImportResult res;
+  res.shapes = shapes.size();
+  res.set.source = source;
+  res.set.format = "bguard-curves";
+  res.set.domain = opt.as == ImportAs::fill ? DomainMode::closed : DomainMode::bbox;
+
+  struct Loop {
+    std::size_t shape, subpath;
+    std::vector<OutlineSegment> segs;
+    int orient = 0;
+  };
+  std::vector<Loop> loops;
+  auto label = [&](std::size_t s, std::size_t p) { return shapes[s].element + ", subpath " + std::to_string(p); };
+
+  for (std::size_t s = 0; s < shapes.size(); ++s)
+    for (std::size_t p = 0; p < shapes[s].subpaths.size(); ++p) {
+      const Subpath& sp = shapes[s].subpaths[p];
+      Loop L{s, p, {}, 0};
+      for (const auto& seg : sp.segments) {
+        for (const auto& pt : seg.poles)
+          if (!admissible(pt.x) || !admissible(pt.y))
+            throw InputError(source, -1, "",
+                             label(s, p) + ": coordinate (" + std::to_string(pt.x.get_d()) + ", " +
+                                 std::to_string(pt.y.get_d()) +
+                                 ") is outside the admissible range (0 or 1e-100 <= |x| <= 1e100, docs/formats.md)");
+        ++res.segments;
+        if (point_like(seg)) {
+          res.notes.add("point-like segment left out (all control points equal)", label(s, p), false);
+          continue;
+        }
+        L.segs.push_back(seg);
+      }
+      if (L.segs.empty()) continue;
+      if (opt.as == ImportAs::fill) {
+        const Vec2<Rational> start = L.segs.front().poles.front(), end = L.segs.back().poles.back();
+        if (start != end) {
+          L.segs.push_back(OutlineSegment{{end, start}, {}});
+          res.notes.add(sp.closed ? "closed subpath: closing line added"
+                                  : "open subpath closed by a straight line for filling (SVG fill semantics)",
+                        label(s, p), false);
+        }
+      }
+      loops.push_back(std::move(L));
+    }
+
+  auto emit = [&](const Loop& L, CurveRole role) {
+    for (std::size_t i = 0; i < L.segs.size(); ++i) {
+      InputCurve c;
+      c.id = shapes[L.shape].element + ":" + std::to_string(L.subpath) + "." + std::to_string(i);
+      c.role = role;
+      c.poles = L.segs[i].poles;
+      if (!is_polynomial(L.segs[i])) {
+        c.weights = L.segs[i].weights;
+        ++res.rational_segments;
+      }
+      res.set.curves.push_back(std::move(c));
+    }
+  };
+
+  if (opt.as == ImportAs::curves) {
+    for (const auto& L : loops) {
+      ImportedLoop info{L.shape, L.subpath, res.set.curves.size(), L.segs.size(), 0, false, false, "boundary"};
+      emit(L, CurveRole::boundary);
+      res.loops.push_back(info);
+    }
+  } else {
+    for (auto& L : loops) L.orient = orientation(L.segs);
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const Loop& L = loops[l];
+      ImportedLoop info{L.shape, L.subpath, res.set.curves.size(), 0, L.orient, false, false, ""};
+      if (L.orient == 0) {
+        info.role = "dropped: encloses zero area (or its sign is undecided)";
+        res.notes.add("subpath enclosing zero (or undecidable) area left out", label(L.shape, L.subpath), true);
+        res.loops.push_back(info);
+        continue;
+      }
+      // Windings of every shape just outside L: those of a vertex of L around
+      // the other loops. A vertex on another loop (touching or crossing
+      // loops) cannot decide; the next vertex is tried.
+      std::map<std::size_t, int> outside;
+      bool decided = false;
+      for (std::size_t v = 0; v < L.segs.size() && !decided; ++v) {
+        const Vec2<Rational> q = L.segs[v].poles.front();
+        outside.clear();
+        decided = true;
+        for (std::size_t m = 0; m < loops.size() && decided; ++m) {
+          if (m == l || loops[m].orient == 0) continue;
+          int w = 0;
+          if (!winding_number(q, loops[m].segs, w)) decided = false;
+          else if (w) outside[loops[m].shape] += w;
+        }
+      }
+      if (!decided)
+        res.notes.add("loop nesting undecided: every vertex lies on another loop (touching or overlapping loops)",
+                      label(L.shape, L.subpath), true);
+      std::map<std::size_t, int> inside = outside;
+      inside[L.shape] += L.orient;
+      auto filled = [&](const std::map<std::size_t, int>& w) {
+        return std::any_of(w.begin(), w.end(), [&](const auto& sw) { return fills(shapes[sw.first].rule, sw.second); });
+      };
+      info.filled_inside = filled(inside);
+      info.filled_outside = filled(outside);
+      if (info.filled_inside != info.filled_outside) {
+        info.role = "boundary";
+        emit(L, CurveRole::boundary);
+      } else if (info.filled_inside) {
+        info.role = "interface";
+        res.notes.add("loop with the filled region on both sides written as an interface curve (fill rule)",
+                      label(L.shape, L.subpath), false);
+        emit(L, CurveRole::interface);
+      } else {
+        info.role = "dropped: unfilled on both sides (fill rule)";
+        res.notes.add("loop with no filled side left out (fill rule)", label(L.shape, L.subpath), false);
+      }
+      info.curves = res.set.curves.size() - info.first_curve;
+      res.loops.push_back(info);
+    }
+  }
+  if (res.set.curves.empty())
+    throw InputError(source, -1, "",
+                     opt.as == ImportAs::fill ? "nothing to import: no filled region (no closed subpath with area)"
+                                              : "nothing to import: no segments");
+  if (opt.run_input_checks) {
+    InputCheckOptions co;
+    co.max_violations = 1000;
+    const InputCheckResult chk = check_input_assumptions(res.set, co);
+    res.checked = true;
+    for (const auto& v : chk.violations) {
+      const std::string kind = to_string(v.kind);
+      if (res.check_counts[kind]++ == 0) res.check_messages.push_back(v.message);
+    }
+  }
+  return res;
+}
+
+std::string import_log_json(const ImportResult& r, const std::string& source) {
+  using nlohmann::json;
+  json j;
+  j["format"] = "bguard-import-log";
+  j["version"] = 1;
+  j["source"] = source;
+  j["shapes"] = r.shapes;
+  j["segments"] = r.segments;
+  j["curves"] = r.set.curves.size();
+  j["rational_curves"] = r.rational_segments;
+  j["domain"] = to_string(r.set.domain);
+  json notes = json::array();
+  for (const auto& [kind, e] : r.notes.kinds)
+    notes.push_back({{"kind", kind}, {"warning", e.warning}, {"count", e.count}, {"first", e.first}});
+  j["notes"] = notes;
+  json loops = json::array();
+  for (const auto& l : r.loops)
+    loops.push_back({{"shape", l.shape}, {"subpath", l.subpath}, {"first_curve", l.first_curve}, {"curves", l.curves},
+                     {"orientation", l.orientation}, {"filled_inside", l.filled_inside},
+                     {"filled_outside", l.filled_outside}, {"role", l.role}});
+  j["loops"] = loops;
+  if (r.checked) {
+    j["input_checks"] = {{"violations", r.check_counts}, {"first_messages", r.check_messages}};
+  }
+  return j.dump(1) + "\n";
+}
+
+}  // namespace bguard
