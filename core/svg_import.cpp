@@ -204,7 +204,7 @@ std::pair<Rational, Rational> rotation(const Rational& deg, bool* approximated) 
 }
 
 /// tan(deg) for skewX / skewY: exact at multiples of 45 degrees (mod 180: 0,
-/// 45, 135), otherwise the simplest rational within 2^-54 max(1, |tan|).
+/// 45, 135), otherwise the simplest rational within 2^-55 max(1, |tan|).
 Rational skew_tangent(const Rational& deg, bool* approximated) {
   const Rational r = reduce_degrees(deg, 180);
   *approximated = false;
@@ -541,7 +541,7 @@ Affine parse_transform(std::string_view text, ArcStats& st, ImportNotes& notes, 
       bool approx = false;
       const Rational tn = skew_tangent(a[0], &approx);
       if (approx)
-        notes.add("skew by a non-multiple of 45 degrees: tangent within 2^-54 max(1, |tan|) (docs/formats.md)", where,
+        notes.add("skew by a non-multiple of 45 degrees: tangent within 2^-55 max(1, |tan|) (docs/formats.md)", where,
                   false);
       t = name == "skewX" ? Affine{1, 0, tn, 1, 0, 0} : Affine{1, tn, 0, 1, 0, 0};
     } else {
@@ -1011,7 +1011,8 @@ std::vector<Shape> read_svg_shapes(const std::string& path, const SvgOptions& op
         if (ent->etype == XML_EXTERNAL_GENERAL_PARSED_ENTITY || ent->etype == XML_EXTERNAL_GENERAL_UNPARSED_ENTITY ||
             ent->etype == XML_EXTERNAL_PARAMETER_ENTITY)
           throw InputError(path, -1, "",
-                           "line " + std::to_string(xmlGetLineNo(c)) + ": external entity \"" +
+                           (xmlGetLineNo(c) > 0 ? "line " + std::to_string(xmlGetLineNo(c)) + ": " : std::string()) +
+                               "external entity \"" +
                                reinterpret_cast<const char*>(ent->name) + "\" (SYSTEM \"" +
                                (ent->SystemID ? reinterpret_cast<const char*>(ent->SystemID) : "") +
                                "\"): external entities are refused (never fetched)");

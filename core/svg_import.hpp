@@ -24,7 +24,7 @@ namespace bguard {
 
 struct SvgOptions {
   std::size_t max_bytes = std::size_t(64) << 20;  ///< larger files are refused before reading
-  std::size_t max_elements = 1000000;            ///< element instances, <use> expansion included
+  std::size_t max_elements = 250000;             ///< element instances, <use> expansion included
   std::size_t max_segments = 4000000;            ///< path segments, <use> expansion included
   std::size_t max_depth = 256;                   ///< nesting of groups and <use>
   ImportAs as = ImportAs::fill;

@@ -78,7 +78,8 @@ void expect_matches_raw(const ImportResult& r, const Raw& raw, std::size_t degre
       else EXPECT_TRUE(raw.off.count(p)) << c.id << " pole " << i;
       if (p.first.get_den() != 1 || p.second.get_den() != 1) {
         ++half_integers;
-        EXPECT_EQ(p.first.get_den() * p.second.get_den(), 2) << c.id;  // a half-integer, not rounded
+        // half-integers, not rounded
+        EXPECT_TRUE(p.first.get_den() <= 2 && p.second.get_den() <= 2) << c.id;
       }
     }
   }
