@@ -12,6 +12,8 @@ DEB_PACKAGES=(
   python3 python3-pip
   # shared libraries that the gmsh and vtk wheels (export tests) load
   libgl1 libglu1-mesa libxrender1 libxcursor1 libxft2 libxinerama1 libfontconfig1 libgomp1
+  libxml2-dev libfreetype-dev                              # bguard import svg|font (docs/formats.md)
+  fonts-dejavu-core fonts-urw-base35                      # TrueType and CFF fonts for the import tests
 )
 missing=()
 for p in "${DEB_PACKAGES[@]}"; do
