@@ -10,6 +10,7 @@ DEB_PACKAGES=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev libjemalloc-dev
   python3 python3-pip
+  chromium  # headless: tests/reports check that the dashboard site renders without console errors
 )
 missing=()
 for p in "${DEB_PACKAGES[@]}"; do
