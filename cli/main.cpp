@@ -19,6 +19,8 @@ void usage(std::FILE* out) {
                "  gen     DATASET --count K --seed S --out DIR ...   (bguard gen --list)\n"
                "  bench   run|merge ...\n"
                "  report  RESULTS_DIR... --out REPORT_DIR\n"
+               "  history add RESULTS_DIR... --db HISTORY.sqlite   (list, upgrade)\n"
+               "  dashboard --db HISTORY.sqlite --out SITE [--baseline COMMIT] [--fail-on-regression PCT]\n"
                "exit codes: 0 ok, 1 mesh invalid/undecided (verify), 2 usage, 3 invalid input,\n"
                "            4 meshing step failed, 5 I/O error, 6 internal error\n");
 }
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
     if (cmd == "gen") return bguard::cli::run_gen(argc - 1, argv + 1);
     if (cmd == "bench") return bguard::cli::run_bench(argc - 1, argv + 1);
     if (cmd == "report") return bguard::cli::run_report(argc - 1, argv + 1);
+    if (cmd == "history") return bguard::cli::run_history(argc - 1, argv + 1);
+    if (cmd == "dashboard") return bguard::cli::run_dashboard(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bguard %s: internal error: %s\n", cmd.c_str(), e.what());
     return bguard::kExitInternal;

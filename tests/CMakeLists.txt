@@ -1,4 +1,4 @@
 # Tests mirror the source tree: tests/core, tests/backends, tests/verify, ...
-foreach(dir core backends verify datasets_gen harness cli reports)
+foreach(dir core backends verify datasets_gen harness cli reports scripts)
   add_subdirectory(${dir})
 endforeach()
