@@ -197,16 +197,20 @@ def _sqlite_exit(e):
 
 # ----------------------------------------------------------- a results directory
 
-def result_set_identity(ctx):
+def result_set_identity(ctx, first_row=None):
     """What makes two results directories the same results: the first driver
     session's header (commit, host, date, command line; harness/context.cpp
-    keeps it through resumes), or for a merge the identities of its parts. A
-    directory added again, resumed or copied elsewhere has the same identity."""
+    keeps it through resumes) and the first row written (a resume appends
+    after it; its timings tell apart two runs whose headers coincide), or for
+    a merge the headers of its parts. A directory added again, resumed or
+    copied elsewhere has the same identity."""
     if isinstance(ctx.get("merged_from"), list) and ctx["merged_from"]:
         parts = sorted(result_set_identity(c) for c in ctx["merged_from"] if isinstance(c, dict))
         basis = ["merge"] + parts
     else:
         basis = [ctx.get(k) for k in ("commit", "source_commit", "host", "date", "command_line")]
+        if first_row is not None:
+            basis.append(first_row)
     return hashlib.sha256(json.dumps(basis, sort_keys=True).encode()).hexdigest()
 
 
@@ -243,7 +247,7 @@ def read_results_dir(d):
     if not isinstance(date, str) or len(date) < 10:
         raise HistoryError(EXIT_INPUT, f"{ctx_path}: no date (key 'date', UTC ISO 8601)")
     dirty = ctx.get("source_dirty")
-    rs = {"identity": result_set_identity(ctx), "git_commit": commit,
+    rs = {"identity": None, "git_commit": commit,
           "build_commit": ctx.get("commit") if isinstance(ctx.get("commit"), str) else None,
           "source_dirty": None if dirty is None else int(bool(dirty)), "date": date,
           "host": ctx.get("host"), "os": ctx.get("os"), "cpu": ctx.get("cpu"),
@@ -260,7 +264,7 @@ def read_results_dir(d):
         raise HistoryError(EXIT_IO, f"{runs_path}: cannot read ({e})")
     # The writer appends one line per row; a kill can leave a torn last line
     # (no newline yet). That one is skipped; any other bad line is damage.
-    runs, seen = [], set()
+    runs, seen, first_row = [], set(), None
     last = len(lines) - 1
     for n, raw in enumerate(lines, start=1):
         if not raw.strip():
@@ -273,9 +277,12 @@ def read_results_dir(d):
                 continue
             raise HistoryError(EXIT_INPUT, f"{runs_path}:{n}: not a JSON row ({e})")
         runs.append(flatten_row(r, f"{runs_path}:{n}"))
+        if first_row is None:
+            first_row = r
         if runs[-1]["key"] in seen:
             raise HistoryError(EXIT_INPUT, f"{runs_path}:{n}: key {runs[-1]['key']} repeated")
         seen.add(runs[-1]["key"])
+    rs["identity"] = result_set_identity(ctx, first_row)
     return rs, runs
 
 
@@ -353,6 +360,9 @@ def add(db, dirs):
     try:
         con.execute("BEGIN IMMEDIATE")
         for d, rs, runs in loaded:
+            if not runs:  # no results set without runs: its identity is not settled until a first row exists
+                report.append((d, 0, 0))
+                continue
             row = con.execute("SELECT set_id FROM result_sets WHERE identity = ?", (rs["identity"],)).fetchone()
             if row is None:
                 cols = [n for n, _ in SET_COLUMNS]

@@ -469,3 +469,17 @@ def test_site_renders_in_headless_chromium_without_console_errors(tmp_path):
     import re
     srcs = re.findall(r"src='([^']+)'", page)
     assert len(srcs) == 2 and all((site / s).is_file() for s in srcs)
+
+
+def test_results_sets_with_the_same_header_but_other_rows_are_two_sets(tmp_path, capsys):
+    # Frozen or copied headers: the first row (its timings) tells the runs apart.
+    a = results_dir(tmp_path / "a", "c1", night_date(0), rows_for(2))
+    b = results_dir(tmp_path / "b", "c1", night_date(0), rows_for(2, lambda i: {"step1": 1.5}))
+    empty = results_dir(tmp_path / "e", "c1", night_date(0), [])
+    db = tmp_path / "h.sqlite"
+    assert add(db, a, b, empty) == 0
+    out = capsys.readouterr().out
+    assert out.count("2 rows added, 0 already present") == 2 and "e: 0 rows added, 0 already present" in out
+    con = sqlite3.connect(db)
+    assert con.execute("SELECT COUNT(*) FROM result_sets").fetchone()[0] == 2
+    assert con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 4
