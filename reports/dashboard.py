@@ -39,7 +39,7 @@ failure, a lost certification, or a flagged stage slower by more than PCT %,
 since the previous night or since the baseline), 2 usage (including a
 --baseline that names no commit of the history, or more than one), 3 invalid
 input (not a bguard history, a newer schema), 5 I/O (history missing, SITE
-not writable or not a dashboard directory).
+not writable or not a dashboard directory), 6 internal error.
 """
 import argparse
 import html
@@ -49,6 +49,7 @@ import os
 import shutil
 import sys
 import tempfile
+import traceback
 import warnings
 
 import matplotlib
@@ -593,6 +594,10 @@ def main(argv=None):
     except history_db.HistoryError as e:
         print(f"bguard dashboard: {e}", file=sys.stderr)
         return e.code
+    except Exception:  # a bug: exit 6, never 1 (the gate's code); the old site stays in place
+        traceback.print_exc()
+        print("bguard dashboard: internal error (please report it with the history file)", file=sys.stderr)
+        return history_db.EXIT_INTERNAL
     for s in lines:
         print(f"bguard dashboard: {s}")
     print(f"bguard dashboard: {os.path.join(os.path.abspath(a.out), 'index.html')}")

@@ -28,6 +28,7 @@ import json
 import os
 import sqlite3
 import sys
+import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from results_io import upgrade_row  # noqa: E402
@@ -429,6 +430,10 @@ def main(argv=None):
     except HistoryError as e:
         print(f"bguard history: {e}", file=sys.stderr)
         return e.code
+    except Exception:  # a bug: exit 6 (not 1, which other commands give a meaning)
+        traceback.print_exc()
+        print("bguard history: internal error (please report it with the command line)", file=sys.stderr)
+        return EXIT_INTERNAL
     return EXIT_OK
 
 

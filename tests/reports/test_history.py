@@ -483,3 +483,18 @@ def test_results_sets_with_the_same_header_but_other_rows_are_two_sets(tmp_path,
     con = sqlite3.connect(db)
     assert con.execute("SELECT COUNT(*) FROM result_sets").fetchone()[0] == 2
     assert con.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 4
+
+
+def test_an_internal_error_is_exit_6_and_keeps_the_old_site(tmp_path, monkeypatch, capsys):
+    db = history(tmp_path, [("c0", rows_for(2)), ("c1", rows_for(2))])
+    site = tmp_path / "site"
+    assert dash(db, site) == 0
+    before = (site / "index.html").read_text()
+
+    def broken(*a, **k):
+        raise ZeroDivisionError("a bug")
+    monkeypatch.setattr(dashboard, "plot_group", broken)
+    assert dash(db, site, "--fail-on-regression", "10") == 6  # never 1, the gate's code
+    assert "internal error" in capsys.readouterr().err
+    assert (site / "index.html").read_text() == before
+    assert [p for p in os.listdir(tmp_path) if ".tmp-" in p] == []
