@@ -21,6 +21,8 @@ void usage(std::FILE* out) {
                "  report  RESULTS_DIR... --out REPORT_DIR\n"
                "  export  MESH.json --to msh|vtu|svg -o FILE [--curves INPUT.json] [--approximate]\n"
                "  import  svg FILE.svg | font FONT --glyph G   -o CURVES.json (SVG is also read directly)\n"
+               "  history add RESULTS_DIR... --db HISTORY.sqlite   (list, upgrade)\n"
+               "  dashboard --db HISTORY.sqlite --out SITE [--baseline COMMIT] [--fail-on-regression PCT]\n"
                "exit codes: 0 ok, 1 mesh invalid/undecided (verify), 2 usage, 3 invalid input,\n"
                "            4 meshing step failed, 5 I/O error, 6 internal error\n");
 }
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
     if (cmd == "report") return bguard::cli::run_report(argc - 1, argv + 1);
     if (cmd == "export") return bguard::cli::run_export(argc - 1, argv + 1);
     if (cmd == "import") return bguard::cli::run_import(argc - 1, argv + 1);
+    if (cmd == "history") return bguard::cli::run_history(argc - 1, argv + 1);
+    if (cmd == "dashboard") return bguard::cli::run_dashboard(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bguard %s: internal error: %s\n", cmd.c_str(), e.what());
     return bguard::kExitInternal;

@@ -14,6 +14,7 @@ DEB_PACKAGES=(
   libgl1 libglu1-mesa libxrender1 libxcursor1 libxft2 libxinerama1 libfontconfig1 libgomp1
   libxml2-dev libfreetype-dev                              # bguard import svg|font (docs/formats.md)
   fonts-dejavu-core fonts-urw-base35                      # TrueType and CFF fonts for the import tests
+  chromium  # headless: tests/reports check that the dashboard site renders without console errors
 )
 missing=()
 for p in "${DEB_PACKAGES[@]}"; do
