@@ -1,32 +1,16 @@
 #include "backends/domain_sides.hpp"
 
 #include <map>
+#include <optional>
+
+#include "core/loop_area.hpp"
 
 namespace bguard {
 
 namespace {
 
-mpz_class binomial(unsigned n, unsigned k) {
-  mpz_class r;
-  mpz_bin_uiui(r.get_mpz_t(), n, k);
-  return r;
-}
-
-/// Integral over [0,1] of x(t) y'(t) for one Bézier curve:
-/// sum_i sum_j x_i n (y_{j+1} - y_j) C(n,i) C(n-1,j) / (C(2n-1, i+j) 2n).
-Rational integral_x_dy(const Poly<Rational>& c) {
-  const unsigned n = unsigned(c.size() - 1);
-  Rational sum = 0;
-  for (unsigned i = 0; i <= n; ++i)
-    for (unsigned j = 0; j + 1 <= n; ++j) {
-      const Rational dy = c[j + 1].y - c[j].y;
-      if (dy == 0 || c[i].x == 0) continue;
-      Rational w(binomial(n, i) * binomial(n - 1, j), binomial(2 * n - 1, i + j) * 2);
-      w.canonicalize();
-      sum += c[i].x * dy * w;
-    }
-  return sum * Rational(n);
-}
+/// Pieces the area enclosure of one rational loop may use (as the verifier's budget order).
+constexpr std::size_t kMaxAreaPieces = 1 << 16;
 
 bool box_excludes(const Poly<Rational>& c, const Vec2<Rational>& q) {
   bool lx = true, gx = true, ly = true, gy = true;
@@ -61,6 +45,27 @@ Rational signed_area(const std::vector<const Poly<Rational>*>& chain) {
   return a;
 }
 
+std::optional<int> loop_area_sign(const std::vector<const Poly<Rational>*>& chain,
+                                  const std::vector<const HomogeneousCurve*>& rational) {
+  std::vector<HomogeneousCurve> pieces;
+  Rational exact = 0;
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    if (rational[i]) pieces.push_back(*rational[i]);
+    else exact += integral_x_dy(*chain[i]);
+  }
+  if (pieces.empty()) return sgn(exact);
+  return area_sign(exact, std::move(pieces), kMaxAreaPieces);
+}
+
+std::optional<int> winding_number(const Vec2<Rational>& q, const std::vector<const Poly<Rational>*>& chain,
+                                  const std::vector<const HomogeneousCurve*>& rational) {
+  std::vector<HomogeneousCurve> hs;
+  for (std::size_t i = 0; i < chain.size(); ++i)
+    if (rational[i]) hs.push_back(*rational[i]);
+    else hs.push_back(HomogeneousCurve{*chain[i], std::vector<Rational>(chain[i]->size(), Rational(1))});
+  return bguard::winding_number(q, hs);
+}
+
 int winding_number(const Vec2<Rational>& q, const std::vector<const Poly<Rational>*>& chain) {
   std::vector<Vec2<Rational>> poly;
   for (const auto* c : chain)
@@ -76,7 +81,8 @@ int winding_number(const Vec2<Rational>& q, const std::vector<const Poly<Rationa
   return w;
 }
 
-DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rational>>& curves, DomainMode requested) {
+DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rational>>& curves, DomainMode requested,
+                                const std::vector<std::optional<HomogeneousCurve>>* rational) {
   DomainSides out;
   out.sides.assign(curves.size(), CurveSides{});
   if (requested == DomainMode::bbox) {
@@ -136,28 +142,45 @@ DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rati
     }
     loops.push_back(std::move(loop));
   }
+  // Rational curves enter as what they are (their homogeneous restriction):
+  // their unit-end-weight control points as a polynomial curve would be a
+  // different curve, which can wind differently around a nearby loop's vertex.
+  auto hom_of = [&](std::size_t k) -> const HomogeneousCurve* {
+    return rational && k < rational->size() && (*rational)[k] ? &*(*rational)[k] : nullptr;
+  };
   std::vector<std::vector<const Poly<Rational>*>> chains(loops.size());
+  std::vector<std::vector<const HomogeneousCurve*>> rchains(loops.size());
   std::vector<Poly<Rational>> reversed_storage;  // reversed curves for winding chains
+  std::vector<HomogeneousCurve> reversed_hom;
   reversed_storage.reserve(boundary.size());
+  reversed_hom.reserve(boundary.size());
   for (std::size_t l = 0; l < loops.size(); ++l)
     for (std::size_t k : loops[l]) {
-      if (orient[k] > 0) chains[l].push_back(&curves[k]);
-      else {
+      const HomogeneousCurve* h = hom_of(k);
+      if (orient[k] > 0) {
+        chains[l].push_back(&curves[k]);
+        rchains[l].push_back(h);
+      } else {
         reversed_storage.emplace_back(curves[k].rbegin(), curves[k].rend());
         chains[l].push_back(&reversed_storage.back());
+        if (h) reversed_hom.push_back(reversed(*h));
+        rchains[l].push_back(h ? &reversed_hom.back() : nullptr);
       }
     }
   std::vector<int> area_sign(loops.size()), depth(loops.size(), 0);
   for (std::size_t l = 0; l < loops.size(); ++l) {
-    area_sign[l] = sgn(signed_area(chains[l]));
+    const auto s = loop_area_sign(chains[l], rchains[l]);
+    if (!s) return give_up("could not decide the orientation of a boundary loop of rational curves (budget)",
+                           long(loops[l].front()));
+    area_sign[l] = *s;
     if (area_sign[l] == 0) return give_up("boundary loop encloses zero area", long(loops[l].front()));
   }
   for (std::size_t l = 0; l < loops.size(); ++l)
     for (std::size_t m = 0; m < loops.size(); ++m) {
       if (l == m) continue;
-      const int w = winding_number(curves[loops[l].front()].front(), chains[m]);
-      if (w == -1000) return give_up("could not decide loop nesting (budget)", long(loops[l].front()));
-      if (w != 0) ++depth[l];
+      const auto w = winding_number(curves[loops[l].front()].front(), chains[m], rchains[m]);
+      if (!w) return give_up("could not decide loop nesting (budget)", long(loops[l].front()));
+      if (*w != 0) ++depth[l];
     }
   for (std::size_t k : boundary) {
     const int l = loop_of[k];
@@ -168,12 +191,21 @@ DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rati
   // Interface and feature curves must lie inside the domain.
   for (std::size_t k = 0; k < curves.size(); ++k) {
     if (set.curves[k].role == CurveRole::boundary) continue;
-    const Vec2<Rational> mid = evaluate(curves[k], Rational(1, 2));
+    Vec2<Rational> mid;
+    if (const HomogeneousCurve* h = hom_of(k)) {
+      const Vec2<Rational> xy = evaluate(h->xy, Rational(1, 2));
+      Poly<Rational> w;
+      for (const auto& x : h->w) w.push_back({x, Rational(0)});
+      const Rational wm = evaluate(w, Rational(1, 2)).x;
+      mid = {xy.x / wm, xy.y / wm};
+    } else {
+      mid = evaluate(curves[k], Rational(1, 2));
+    }
     int inside = 0;
     for (std::size_t l = 0; l < loops.size(); ++l) {
-      const int w = winding_number(mid, chains[l]);
-      if (w == -1000) return give_up("could not decide whether the curve lies inside the domain", long(k));
-      if (w != 0) ++inside;
+      const auto w = winding_number(mid, chains[l], rchains[l]);
+      if (!w) return give_up("could not decide whether the curve lies inside the domain", long(k));
+      if (*w != 0) ++inside;
     }
     if (inside % 2 == 0) return give_up(std::string(to_string(set.curves[k].role)) + " curve lies outside the closed domain", long(k));
   }

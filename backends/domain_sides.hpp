@@ -4,11 +4,13 @@
 // exactly on the input curves (Rationals), independent of the backend.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/bezier.hpp"
 #include "core/curve_set.hpp"
+#include "core/rational_bezier.hpp"
 
 namespace bguard {
 
@@ -31,7 +33,12 @@ struct DomainSides {
 /// For closed: loops are traced, oriented by their exact signed area and nested
 /// by exact winding numbers (holes are loops inside an odd number of others);
 /// interface and feature curves must lie inside the domain.
-DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rational>>& curves, DomainMode requested);
+/// `rational` (optional): per curve its exact homogeneous restriction when the
+/// curve is rational (the Poly is then only its control points); such loops
+/// are oriented by an area enclosure and nested by winding numbers of the
+/// rational curves themselves (core/loop_area.hpp).
+DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rational>>& curves, DomainMode requested,
+                                const std::vector<std::optional<HomogeneousCurve>>* rational = nullptr);
 
 /// Exact signed area enclosed by a closed chain of polynomial Bézier curves,
 /// each in traversal direction (Green: the sum of the integrals of x dy).

@@ -141,7 +141,7 @@ class Mesher {
       }
     }
     const DomainMode requested = opt_.domain != DomainMode::auto_detect ? opt_.domain : set_.domain;
-    sides_ = decide_domain_sides(set_, exact_curves_, requested);
+    sides_ = decide_domain_sides(set_, exact_curves_, requested, &hom_curves_);
     if (!sides_.error.empty())
       return fail(Step::input, (sides_.error_curve >= 0 ? curve_label(set_, std::size_t(sides_.error_curve)) + ": " : "") +
                                    sides_.error);

@@ -44,6 +44,8 @@
 //    mesh's own boundary edges rather than over the input curves.
 #pragma once
 
+#include "core/loop_area.hpp"
+
 #include "core/curve_set.hpp"
 #include "core/mesh.hpp"
 #include "verify/check_result.hpp"
@@ -66,7 +68,7 @@ struct PartitionFigures {
 CheckResult check_partition(const Mesh<Rational>& mesh, const CurveSet& curves, PartitionFigures* figures = nullptr,
                             ConformanceMode mode = ConformanceMode::exact);
 
-/// Exact integral of x dy along a polynomial Bézier curve on [0, 1].
-Rational integral_x_dy(const std::vector<Vec2<Rational>>& poles);
+/// Exact integral of x dy along a polynomial Bézier curve on [0, 1] (core/loop_area.hpp).
+using bguard::integral_x_dy;
 
 }  // namespace bguard::verify

@@ -153,6 +153,27 @@ TYPED_TEST(ConstructionTest, PolynomialFixturesAreCertified) {
   EXPECT_EQ(checked, (std::is_same_v<B, ExactBackend> ? 9u : 6u));
 }
 
+TYPED_TEST(ConstructionTest, HoleNearARationalArcIsNestedByTheArcItself) {
+  // A closed domain bounded by a rational quadratic (weights 1, 10, 1) and
+  // two segments, with a triangular hole whose vertex (0.9, 0.9) lies
+  // between the arc (midpoint ~(0.9545, 0.9545)) and the polynomial curve on
+  // the arc's unit-end-weight control points (midpoint ~(0.857, 0.857)).
+  // Nesting decided on that stand-in made the hole a second outer loop and
+  // the mesh failed the verifier's partition check (inconsistent_orientation);
+  // core/loop_area.hpp's winding number of the arc itself nests it.
+  using B = typename TypeParam::Backend;
+  if (TypeParam::construction == ConstructionId::bg) GTEST_SKIP() << "bg refuses rational curves";
+  const CurveSet set = read_curves(kFixtures + "rational_hole_near_arc.json");
+  PipelineOptions opt;
+  opt.construction = TypeParam::construction;
+  const auto r = run_pipeline<B>(set, opt);
+  ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
+  EXPECT_EQ(r.domain, DomainMode::closed);
+  const auto rep = certify(r, set);
+  EXPECT_TRUE(rep.certified()) << rep.summary();
+  EXPECT_TRUE(rep.check("partition")->passed()) << rep.summary();
+}
+
 TYPED_TEST(ConstructionTest, Fig3CornersNeedFewStep2Bisections) {
   // The corners of fig3 where RBG Sec. 3.3's lowest point of the cone
   // region is the curve's endpoint (construction_rbg.hpp, tip_base()): step
