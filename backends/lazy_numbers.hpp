@@ -29,7 +29,8 @@ struct LazyNumbers {
   static constexpr const char* name = "lazy";
 
   static int sign(const FT& a) { return int(CGAL::sign(a)); }
-  static int compare(const FT& a, const FT& b) { return int(CGAL::compare(a, b)); }
+  /// One number compared with itself is equal without evaluating it.
+  static int compare(const FT& a, const FT& b) { return CGAL::identical(a, b) ? 0 : int(CGAL::compare(a, b)); }
   static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) { return sign(dot(u, v)); }
   static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) { return sign(cross(u, v)); }
   static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r) {

@@ -66,7 +66,9 @@
 // Float: the same formulas in doubles; the net is self-checked as for rbg.
 #pragma once
 
+#include <algorithm>
 #include <concepts>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -91,10 +93,14 @@ concept PlacementNumbers = requires(const typename K::FT& a, const Vec2<typename
   { K::norm(u) } -> std::same_as<typename K::FT>;
 };
 
-/// s = a + b t on L(t).
+/// s = a + b t on L(t); `line` names the half-plane's boundary line when
+/// it is a line through two control points (from * (n+1) + to, else -1), so
+/// that the trimmed segments do not repeat a bound: a repeated bound is a
+/// tie that filtered numbers can only decide in GMP numbers.
 template <class FT>
 struct Bound {
   FT a, b;
+  int line = -1;
 };
 
 /// The segment of a region on L(t): [max left(t), min right(t)], t >= floor.
@@ -118,25 +124,47 @@ struct LineFrame {
   V point(const FT& s, const FT& t) const { return p0 + s * d + t * n; }
 };
 
+/// A half-plane direction u in the frame: beta = cross(u, d), gamma =
+/// cross(u, n) and the bounds' common slope -gamma / beta, computed once per
+/// direction, so that bounds of parallel half-planes share one slope number
+/// (equal slopes are then decided without GMP numbers by filtered numbers).
+template <PlacementNumbers B>
+struct Direction {
+  using FT = typename B::FT;
+  Vec2<FT> u;
+  FT beta, gamma, slope;
+  int sign_beta = 0;
+  bool valid = false;  ///< gamma > 0 (header)
+
+  Direction(const LineFrame<B>& fr, const Vec2<FT>& dir) : u(dir), beta(cross(dir, fr.d)), gamma(cross(dir, fr.n)) {
+    valid = B::compare(gamma, FT(0)) > 0;
+    sign_beta = B::compare(beta, FT(0));
+    if (valid && sign_beta != 0) slope = FT(-gamma) / beta;
+  }
+};
+
 /// Adds the half-plane cross(u, x - a) >= 0 to a slab; false if it is not
 /// of the kind described in the header (gamma <= 0: not produced by
 /// guardable pieces, except through rounding).
 template <PlacementNumbers B>
-bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Vec2<typename B::FT>& u,
-                   const Vec2<typename B::FT>& a) {
+bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Direction<B>& dir,
+                   const Vec2<typename B::FT>& a, int line = -1) {
   using FT = typename B::FT;
-  const FT alpha = cross(u, fr.p0 - a), beta = cross(u, fr.d), gamma = cross(u, fr.n);
-  if (B::compare(gamma, FT(0)) <= 0) return false;
-  const int sb = B::compare(beta, FT(0));
-  if (sb == 0) {
-    const FT f = FT(-alpha) / gamma;
+  if (!dir.valid) return false;
+  const FT alpha = cross(dir.u, fr.p0 - a);
+  if (dir.sign_beta == 0) {
+    const FT f = FT(-alpha) / dir.gamma;
     if (!sl.floor || B::compare(f, *sl.floor) > 0) sl.floor = f;
     return true;
   }
   // s = -(alpha + gamma t) / beta
-  const Bound<FT> bd{FT(-alpha) / beta, FT(-gamma) / beta};
-  (sb > 0 ? sl.left : sl.right).push_back(bd);
+  (dir.sign_beta > 0 ? sl.left : sl.right).push_back(Bound<FT>{FT(-alpha) / dir.beta, dir.slope, line});
   return true;
+}
+template <PlacementNumbers B>
+bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Vec2<typename B::FT>& u,
+                   const Vec2<typename B::FT>& a) {
+  return add_halfplane<B>(sl, fr, Direction<B>(fr, u), a);
 }
 
 template <class FT>
@@ -167,14 +195,14 @@ std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B:
   for (const auto& l : sl.left)
     for (const auto& r : sl.right) {
       // l.a + l.b t <= r.a + r.b t  <=>  (l.b - r.b) t <= r.a - l.a
-      const FT den = l.b - r.b, num = r.a - l.a;
-      const int sd = B::compare(den, FT(0));
+      // (signs by comparing, not by subtracting: equal slopes are one number)
+      const int sd = B::compare(l.b, r.b);
       if (sd > 0) return std::nullopt;  // bounded above: not a region of a guardable piece
       if (sd == 0) {
-        if (B::compare(num, FT(0)) <= 0) return std::nullopt;  // never of positive width
+        if (B::compare(r.a, l.a) <= 0) return std::nullopt;  // never of positive width
         continue;
       }
-      const FT t = num / den;
+      const FT t = FT(r.a - l.a) / FT(l.b - r.b);
       if (!lo || B::compare(t, *lo) > 0) lo = t;
     }
   return lo;
@@ -232,17 +260,25 @@ void envelope(const std::vector<Bound<typename B::FT>>& bs, const typename B::FT
 /// a region with linear bounds cannot include in general
 /// (tests/backends/test_rbg_appendix.cpp checks both directions).
 /// Each half-plane is cross(first, x - second) >= 0.
+/// visibility_lines() gives each half-plane as its directed boundary line
+/// (from, to) through two control points, the half-plane on its left.
+template <PlacementNumbers B>
+std::vector<std::pair<std::size_t, std::size_t>> visibility_lines(const Poly<typename B::FT>& p, std::size_t i) {
+  std::vector<std::pair<std::size_t, std::size_t>> ls;
+  ls.push_back({i, i + 1});
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    if (j == i || j == i + 1) continue;
+    if (B::orientation(p[i], p[i + 1], p[j]) <= 0) continue;
+    if (j < i) ls.push_back({j, i});
+    else ls.push_back({i + 1, j});
+  }
+  return ls;
+}
 template <PlacementNumbers B>
 std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> visibility_halfplanes(const Poly<typename B::FT>& p,
                                                                                          std::size_t i) {
   std::vector<std::pair<Vec2<typename B::FT>, Vec2<typename B::FT>>> hs;
-  hs.push_back({p[i + 1] - p[i], p[i]});
-  for (std::size_t j = 0; j < p.size(); ++j) {
-    if (j == i || j == i + 1) continue;
-    if (B::orientation(p[i], p[i + 1], p[j]) <= 0) continue;
-    if (j < i) hs.push_back({p[i] - p[j], p[i]});
-    else hs.push_back({p[j] - p[i + 1], p[i + 1]});
-  }
+  for (const auto& [from, to] : visibility_lines<B>(p, i)) hs.push_back({p[to] - p[from], p[from]});
   return hs;
 }
 
@@ -291,24 +327,34 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
   const LineFrame<B>& fr = *frame;
 
 
-  // The regions' slabs, i = 0 .. n-1.
+  // The regions' slabs, i = 0 .. n-1; one Direction per direction.
+  const Direction<B> dvp(fr, f.vp), dvm(fr, f.vm), davp(fr, f.avp), davm(fr, f.avm);
+  std::map<std::size_t, Direction<B>> line_dir;  // by line key from * (n + 1) + to
   std::vector<Slab<FT>> own(n);
   for (std::size_t i = 0; i < n; ++i) {
     Slab<FT>& sl = own[i];
     if (visibility) {
-      for (const auto& h : visibility_halfplanes<B>(f.p, i))
-        if (!add_halfplane<B>(sl, fr, h.first, h.second)) return std::nullopt;
+      for (const auto& [from, to] : visibility_lines<B>(f.p, i)) {
+        const std::size_t key = from * (n + 1) + to;
+        auto it = line_dir.find(key);
+        if (it == line_dir.end()) it = line_dir.emplace(key, Direction<B>(fr, f.p[to] - f.p[from])).first;
+        if (!add_halfplane<B>(sl, fr, it->second, f.p[from], int(key))) return std::nullopt;
+      }
     } else {
-      if (!add_halfplane<B>(sl, fr, f.vp, f.p[i]) || !add_halfplane<B>(sl, fr, f.vm, f.p[i])) return std::nullopt;
+      if (!add_halfplane<B>(sl, fr, dvp, f.p[i]) || !add_halfplane<B>(sl, fr, dvm, f.p[i])) return std::nullopt;
     }
-    if (!add_halfplane<B>(sl, fr, f.avp, f.aux[i]) || !add_halfplane<B>(sl, fr, f.avm, f.aux[i])) return std::nullopt;
+    if (!add_halfplane<B>(sl, fr, davp, f.aux[i]) || !add_halfplane<B>(sl, fr, davm, f.aux[i])) return std::nullopt;
   }
   std::vector<Slab<FT>> seg = own;
-  if (visibility) {  // trimmed segments: left bounds of j <= i, right bounds of j >= i
-    for (std::size_t i = 1; i < n; ++i)
-      seg[i].left.insert(seg[i].left.end(), seg[i - 1].left.begin(), seg[i - 1].left.end());
-    for (std::size_t i = n - 1; i-- > 0;)
-      seg[i].right.insert(seg[i].right.end(), seg[i + 1].right.begin(), seg[i + 1].right.end());
+  if (visibility) {  // trimmed segments: left bounds of j <= i, right bounds of j >= i (each line once)
+    auto append = [](std::vector<Bound<FT>>& to, const std::vector<Bound<FT>>& from) {
+      for (const auto& b : from) {
+        const bool repeated = b.line >= 0 && std::any_of(to.begin(), to.end(), [&](const Bound<FT>& x) { return x.line == b.line; });
+        if (!repeated) to.push_back(b);
+      }
+    };
+    for (std::size_t i = 1; i < n; ++i) append(seg[i].left, seg[i - 1].left);
+    for (std::size_t i = n - 1; i-- > 0;) append(seg[i].right, seg[i + 1].right);
   }
 
   // t_min: every segment non-empty, L above every control point.
