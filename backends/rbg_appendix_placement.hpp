@@ -93,14 +93,16 @@ concept PlacementNumbers = requires(const typename K::FT& a, const Vec2<typename
   { K::norm(u) } -> std::same_as<typename K::FT>;
 };
 
-/// s = a + b t on L(t); `line` names the half-plane's boundary line when
-/// it is a line through two control points (from * (n+1) + to, else -1), so
-/// that the trimmed segments do not repeat a bound: a repeated bound is a
-/// tie that filtered numbers can only decide in GMP numbers.
+/// s = a + b t on L(t). `at` names up to two frame points on the bound's
+/// line (control points 0 .. n, auxiliary points n+1 .. 2n+1; -1: none):
+/// two bounds through a common point cross at that point's level, and the
+/// trimmed segments keep a line through two control points once. Both
+/// avoid ties (equal values from different expressions), which filtered
+/// numbers can only decide in GMP numbers.
 template <class FT>
 struct Bound {
   FT a, b;
-  int line = -1;
+  int at[2] = {-1, -1};
 };
 
 /// The segment of a region on L(t): [max left(t), min right(t)], t >= floor.
@@ -148,7 +150,7 @@ struct Direction {
 /// guardable pieces, except through rounding).
 template <PlacementNumbers B>
 bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Direction<B>& dir,
-                   const Vec2<typename B::FT>& a, int line = -1) {
+                   const Vec2<typename B::FT>& a, int at0 = -1, int at1 = -1) {
   using FT = typename B::FT;
   if (!dir.valid) return false;
   const FT alpha = cross(dir.u, fr.p0 - a);
@@ -158,7 +160,7 @@ bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Direc
     return true;
   }
   // s = -(alpha + gamma t) / beta
-  (dir.sign_beta > 0 ? sl.left : sl.right).push_back(Bound<FT>{FT(-alpha) / dir.beta, dir.slope, line});
+  (dir.sign_beta > 0 ? sl.left : sl.right).push_back(Bound<FT>{FT(-alpha) / dir.beta, dir.slope, {at0, at1}});
   return true;
 }
 template <PlacementNumbers B>
@@ -188,9 +190,21 @@ std::optional<typename B::FT> extreme_at(const std::vector<Bound<typename B::FT>
 /// largest of the floor and, per (left, right) pair, the level where they
 /// cross. nullopt when the slab is empty or of zero width at every level;
 /// an engaged optional holding nullopt when nothing bounds it from below.
+/// `point_levels` (optional): the levels t of the frame points (Bound::at);
+/// two bounds whose lines pass through the same frame point cross at that
+/// point's level, which is then taken as that number itself (the same value:
+/// filtered numbers then see the equal levels of a shared point as one
+/// number instead of a tie to evaluate in GMP numbers).
 template <PlacementNumbers B>
-std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B::FT>& sl) {
+std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B::FT>& sl,
+                                                         const std::vector<typename B::FT>* point_levels = nullptr) {
   using FT = typename B::FT;
+  auto shared_point = [&](const Bound<FT>& x, const Bound<FT>& y) -> int {
+    if (!point_levels) return -1;
+    for (int u : x.at)
+      if (u >= 0 && (u == y.at[0] || u == y.at[1])) return u;
+    return -1;
+  };
   std::optional<FT> lo = sl.floor;
   for (const auto& l : sl.left)
     for (const auto& r : sl.right) {
@@ -202,7 +216,8 @@ std::optional<std::optional<typename B::FT>> lowest_level(const Slab<typename B:
         if (B::compare(r.a, l.a) <= 0) return std::nullopt;  // never of positive width
         continue;
       }
-      const FT t = FT(r.a - l.a) / FT(l.b - r.b);
+      const int k = shared_point(l, r);
+      const FT t = k >= 0 ? (*point_levels)[std::size_t(k)] : FT(FT(r.a - l.a) / FT(l.b - r.b));
       if (!lo || B::compare(t, *lo) > 0) lo = t;
     }
   return lo;
@@ -338,18 +353,24 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
         const std::size_t key = from * (n + 1) + to;
         auto it = line_dir.find(key);
         if (it == line_dir.end()) it = line_dir.emplace(key, Direction<B>(fr, f.p[to] - f.p[from])).first;
-        if (!add_halfplane<B>(sl, fr, it->second, f.p[from], int(key))) return std::nullopt;
+        if (!add_halfplane<B>(sl, fr, it->second, f.p[from], int(from), int(to))) return std::nullopt;
       }
     } else {
-      if (!add_halfplane<B>(sl, fr, dvp, f.p[i]) || !add_halfplane<B>(sl, fr, dvm, f.p[i])) return std::nullopt;
+      if (!add_halfplane<B>(sl, fr, dvp, f.p[i], int(i)) || !add_halfplane<B>(sl, fr, dvm, f.p[i], int(i)))
+        return std::nullopt;
     }
-    if (!add_halfplane<B>(sl, fr, davp, f.aux[i]) || !add_halfplane<B>(sl, fr, davm, f.aux[i])) return std::nullopt;
+    const int aux_id = int(n + 1 + i);
+    if (!add_halfplane<B>(sl, fr, davp, f.aux[i], aux_id) || !add_halfplane<B>(sl, fr, davm, f.aux[i], aux_id))
+      return std::nullopt;
   }
   std::vector<Slab<FT>> seg = own;
   if (visibility) {  // trimmed segments: left bounds of j <= i, right bounds of j >= i (each line once)
     auto append = [](std::vector<Bound<FT>>& to, const std::vector<Bound<FT>>& from) {
       for (const auto& b : from) {
-        const bool repeated = b.line >= 0 && std::any_of(to.begin(), to.end(), [&](const Bound<FT>& x) { return x.line == b.line; });
+        // a line through two control points is the same bound in every region
+        const bool repeated = b.at[0] >= 0 && b.at[1] >= 0 && std::any_of(to.begin(), to.end(), [&](const Bound<FT>& x) {
+          return x.at[0] == b.at[0] && x.at[1] == b.at[1];
+        });
         if (!repeated) to.push_back(b);
       }
     };
@@ -358,11 +379,14 @@ std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT&
   }
 
   // t_min: every segment non-empty, L above every control point.
-  FT t_min(0);  // t of p_0
-  for (const auto& x : f.p)
-    if (const FT t = fr.t_of(x); B::compare(t, t_min) > 0) t_min = t;
+  std::vector<FT> levels;  // t of the frame points: p_0 .. p_n, then the auxiliary points
+  for (const auto& x : f.p) levels.push_back(fr.t_of(x));
+  FT t_min = levels.front();  // 0
+  for (const FT& t : levels)
+    if (B::compare(t, t_min) > 0) t_min = t;
+  for (std::size_t i = 0; i < n; ++i) levels.push_back(fr.t_of(f.aux[i]));
   for (const auto& sl : seg) {
-    const auto lo = lowest_level<B>(sl);
+    const auto lo = lowest_level<B>(sl, &levels);
     if (!lo) return std::nullopt;
     if (*lo && B::compare(**lo, t_min) > 0) t_min = **lo;
   }
