@@ -505,13 +505,63 @@ Vec2<typename B::FT> entry_point(const std::vector<HalfPlane<typename B::FT>>& h
   return from + s_max * e;
 }
 
+/// Closed segments ab and cd share a point (exact predicates).
+template <Backend B>
+bool segments_meet(const Vec2<typename B::FT>& a, const Vec2<typename B::FT>& b, const Vec2<typename B::FT>& c,
+                   const Vec2<typename B::FT>& d) {
+  const int o1 = B::orientation(a, b, c), o2 = B::orientation(a, b, d);
+  const int o3 = B::orientation(c, d, a), o4 = B::orientation(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  auto on = [](const Vec2<typename B::FT>& p, const Vec2<typename B::FT>& q, const Vec2<typename B::FT>& r) {
+    // r on the closed segment pq, given collinear
+    return B::compare(std::min(p.x, q.x), r.x) <= 0 && B::compare(r.x, std::max(p.x, q.x)) <= 0 &&
+           B::compare(std::min(p.y, q.y), r.y) <= 0 && B::compare(r.y, std::max(p.y, q.y)) <= 0;
+  };
+  return (o1 == 0 && on(a, b, c)) || (o2 == 0 && on(a, b, d)) || (o3 == 0 && on(c, d, a)) || (o4 == 0 && on(c, d, b));
+}
+
+/// The boundary of a degree-n net (row 0, the side through the corner
+/// (0, 0, n), the other side: 3n points in order) is a simple polygon:
+/// non-adjacent edges do not meet, adjacent edges meet only at their common
+/// point (no fold back along a line), and no two boundary points coincide.
+template <Backend B>
+bool net_boundary_is_simple(const Vec2<typename B::FT>* net, int n) {
+  using V = Vec2<typename B::FT>;
+  std::vector<V> poly;
+  poly.reserve(std::size_t(3 * n));
+  for (int j = 0; j < n; ++j) poly.push_back(net[bernstein_index(n, n - j, j)]);  // row 0: (n-j, j, 0)
+  for (int k = 0; k < n; ++k) poly.push_back(net[bernstein_index(n, 0, n - k)]);  // (0, n-k, k)
+  for (int i = 0; i < n; ++i) poly.push_back(net[bernstein_index(n, i, 0)]);      // (i, 0, n-i)
+  const std::size_t m = poly.size();
+  for (std::size_t e = 0; e < m; ++e) {
+    const V &a = poly[e], &b = poly[(e + 1) % m];
+    if (a == b) return false;
+    for (std::size_t f = e + 1; f < m; ++f) {
+      const V &c = poly[f], &d = poly[(f + 1) % m];
+      const bool next = f == e + 1, prev = (f + 1) % m == e;
+      if (next || prev) {
+        // Adjacent at b = c (next) or d = a (prev): the other ends must not
+        // lie on the shared edge's line behind the common point.
+        const V &p = next ? a : c, &q = next ? b : a, &r = next ? d : b;  // p -> q -> r
+        if (B::orientation(p, q, r) == 0 && B::sign_dot(q - p, r - q) < 0) return false;
+        continue;
+      }
+      if (segments_meet<B>(a, b, c, d)) return false;
+    }
+  }
+  return true;
+}
+
 /// The RBG premise checked on a net as built (exact predicates on its own
 /// numbers): the homogeneous map p* is injective by the argument of Lemma 4
 /// when the top views of its control vectors relative to o (the auxiliary
 /// net o + w_ij (p_ij - o)) satisfy the sector premise of BG Prop. 3.9, and h
-/// is injective on it (Lemma 6) when the control net's triangles are all
-/// positively oriented (the net is a simple triangulation: its boundary is
-/// the curve's control polygon and two straight sides).
+/// is injective on it (Lemmas 5-6) when h(N), the control net, is a simple
+/// triangulation: all its triangles positively oriented (a local
+/// homeomorphism of the triangle) and its boundary a simple polygon (the
+/// curve's control polygon and the two straight sides; a locally injective
+/// map of a disk with a simple boundary is injective). Orientation alone
+/// admits nets that wind over themselves.
 template <Backend B>
 bool satisfies_rbg_premise(const Vec2<typename B::FT>* net, const typename B::FT* weights, int n,
                            const Vec2<typename B::FT>& o) {
@@ -532,7 +582,7 @@ bool satisfies_rbg_premise(const Vec2<typename B::FT>* net, const typename B::FT
         if (B::orientation(b, d, c) <= 0) return false;
       }
     }
-  return true;
+  return net_boundary_is_simple<B>(net, n);
 }
 
 /// The net of a Sec. 3.3 placement in exact numbers: the same points as
@@ -1015,7 +1065,8 @@ struct RbgConstruction {
     for (int j = 0; j <= n; ++j) local[bernstein_index(n, n - j, j)] = w[std::size_t(j)];
     if (weights) std::copy(local.begin(), local.end(), weights);
     if (self_check && !rbg::satisfies_rbg_premise<B>(net, local.data(), n, pl->o))
-      return "violates the premise of RBG Theorem 1 (Lemma 4 sectors or Lemma 6 net orientation; numerical degeneracy)";
+      return "violates the premise of RBG Theorem 1 (Lemma 4 sectors, or Lemma 6: net triangles not all positively "
+             "oriented or net boundary not simple; numerical degeneracy)";
     return "";
   }
 };

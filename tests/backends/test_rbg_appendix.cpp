@@ -239,5 +239,32 @@ TEST(RbgAppendix, HeightsAreChordDistancesSoTheTallerPieceIsBisected) {
   EXPECT_TRUE(certified(r, inst.set));
 }
 
+TEST(RbgPremise, PositivelyOrientedNetThatWindsOverItselfIsRefused) {
+  // A degree-2 net whose four triangles are all positively oriented but
+  // whose boundary polygon crosses itself (the triangles fan around p_{1,1,0}
+  // by more than a full turn): orientation alone would pass it; Lemma 5
+  // needs a simple triangulation, so the boundary must be simple too.
+  using B = ExactBackend;
+  using V = Vec2<Rational>;
+  const int n = 2;
+  const std::vector<V> net{{1, 1}, {0, -1}, {-1, -4}, {4, 2}, {0, 0}, {-3, -1}};  // bernstein_index layout
+  for (int i = 1; i <= n; ++i)
+    for (int j = 0; j <= n - i; ++j) {
+      const V& a = net[bernstein_index(n, i, j)];
+      const V& b = net[bernstein_index(n, i - 1, j + 1)];
+      const V& c = net[bernstein_index(n, i - 1, j)];
+      ASSERT_GT(B::orientation(a, b, c), 0);
+      if (i >= 2) {
+        ASSERT_GT(B::orientation(b, net[bernstein_index(n, i - 2, j + 1)], c), 0);
+      }
+    }
+  EXPECT_FALSE(rbg::net_boundary_is_simple<B>(net.data(), n));
+  // The lattice net (a convex triangle) of the same degree is simple.
+  std::vector<V> ordered(6);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; i + j <= n; ++j) ordered[bernstein_index(n, i, j)] = V{Rational(j), Rational(n - i - j)};
+  EXPECT_TRUE(rbg::net_boundary_is_simple<B>(ordered.data(), n));
+}
+
 }  // namespace
 }  // namespace bguard::test
