@@ -1,6 +1,7 @@
 #include "backends/pipeline.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -463,6 +464,39 @@ class Mesher {
       if (rational_) mesh.weights.insert(mesh.weights.end(), m, FT(1));  // RBG Sec. 4: unit weights
     }
     res_.stats.vertices = mesh.vertices.size();
+    count_number_sizes(mesh);
+  }
+
+  /// PipelineStats::numbers of the written mesh (every coordinate and weight).
+  void count_number_sizes(const Mesh<FT>& mesh) {
+    auto& n = res_.stats.numbers;
+    n = {};
+    auto add = [&n](const FT& v) {
+      std::size_t nb, db;
+      if constexpr (std::is_same_v<FT, Rational>) {
+        nb = sgn(v) == 0 ? 0 : mpz_sizeinbase(v.get_num_mpz_t(), 2);
+        db = mpz_sizeinbase(v.get_den_mpz_t(), 2);
+      } else {
+        // v = m 2^e with m odd: |m| has nb bits, the denominator 2^-e (e < 0) has 1 - e bits.
+        if (v == 0 || !std::isfinite(v)) {
+          nb = 0, db = 1;
+        } else {
+          int e;
+          double m = std::frexp(std::fabs(v), &e);  // v = m 2^e, m in [1/2, 1)
+          long long mi = static_cast<long long>(std::ldexp(m, 53));
+          e -= 53;
+          while ((mi & 1) == 0) mi >>= 1, ++e;
+          nb = std::size_t(64 - __builtin_clzll(static_cast<unsigned long long>(mi))) + (e > 0 ? std::size_t(e) : 0);
+          db = e < 0 ? std::size_t(1 - e) : 1;
+        }
+      }
+      ++n.count;
+      n.numerator_bits_total += nb, n.denominator_bits_total += db;
+      n.numerator_bits_max = std::max(n.numerator_bits_max, nb);
+      n.denominator_bits_max = std::max(n.denominator_bits_max, db);
+    };
+    for (const auto& p : mesh.control_points) add(p.x), add(p.y);
+    for (const auto& w : mesh.weights) add(w);
   }
 
   struct GuardTri {

@@ -63,6 +63,16 @@ struct PipelineStats {
   int max_depth = 0;
   int degree = 0;       ///< mesh order (rational meshes: input degree + 1, docs/design.md)
   PredicateStats predicates;  ///< all stages
+  /// The sizes of the numbers the mesh writes (control point coordinates
+  /// and weights, as the exact rationals they are; a double is a dyadic
+  /// rational): how many, and the total and largest bit lengths of their
+  /// numerators and denominators (issue "short rationals": the cost of every
+  /// later operation on the mesh, the verifier's included).
+  struct NumberSizes {
+    std::size_t count = 0;
+    std::size_t numerator_bits_total = 0, numerator_bits_max = 0;
+    std::size_t denominator_bits_total = 0, denominator_bits_max = 0;
+  } numbers;
 
   StageStats& stage(std::string_view key);        ///< creates it (with name) if absent
   const StageStats* find(std::string_view key) const;

@@ -35,6 +35,15 @@ nlohmann::ordered_json stats_counts_json(const PipelineStats& s) {
           {"degree", s.degree}};
 }
 
+nlohmann::ordered_json stats_numbers_json(const PipelineStats& s) {
+  const auto& n = s.numbers;
+  return {{"count", n.count},
+          {"numerator_bits_total", n.numerator_bits_total},
+          {"numerator_bits_max", n.numerator_bits_max},
+          {"denominator_bits_total", n.denominator_bits_total},
+          {"denominator_bits_max", n.denominator_bits_max}};
+}
+
 nlohmann::ordered_json stats_predicates_json(const PipelineStats& s) {
   return {{"invocations", s.predicates.invocations}, {"exact_fallbacks", s.predicates.exact_fallbacks}};
 }
@@ -77,6 +86,7 @@ std::string mesh_stats_json(bool ok, Step failed_step, const std::string& reason
   j["ms"] = stats_ms_json(s, ms_read, ms_write);
   j["counts"] = stats_counts_json(s);
   j["predicates"] = stats_predicates_json(s);
+  j["numbers"] = stats_numbers_json(s);
   j["stages"] = stats_stages_json(s);
   return j.dump(1) + "\n";
 }

@@ -18,6 +18,9 @@ nlohmann::ordered_json stats_counts_json(const PipelineStats& s);
 /// The "predicates" object: filtered predicate invocations and exact fallbacks.
 nlohmann::ordered_json stats_predicates_json(const PipelineStats& s);
 
+/// The "numbers" object: PipelineStats::NumberSizes.
+nlohmann::ordered_json stats_numbers_json(const PipelineStats& s);
+
 /// The "stages" list: per named stage its key, name, ms, counters and predicate figures.
 nlohmann::ordered_json stats_stages_json(const PipelineStats& s);
 

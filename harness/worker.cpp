@@ -99,6 +99,7 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
   row["counts"]["input_curves"] = set.curves.size();
   row["counts"]["degree"] = res.ok ? res.mesh.degree : 0;
   row["predicates"] = stats_predicates_json(s);
+  row["numbers"] = stats_numbers_json(s);
   row["stages"] = stats_stages_json(s);
   nlohmann::ordered_json v;
   if (!res.ok) {

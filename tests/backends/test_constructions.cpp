@@ -174,6 +174,38 @@ TYPED_TEST(ConstructionTest, HoleNearARationalArcIsNestedByTheArcItself) {
   EXPECT_TRUE(rep.check("partition")->passed()) << rep.summary();
 }
 
+TYPED_TEST(ConstructionTest, StatsCountTheSizesOfTheWrittenNumbers) {
+  // PipelineStats::numbers: every control point coordinate and weight of the
+  // mesh as the exact rational it denotes (doubles: dyadic), recomputed here
+  // from the mesh's exact copy with GMP.
+  using B = typename TypeParam::Backend;
+  const bool rational = TypeParam::construction != ConstructionId::bg;
+  const CurveSet set = rational ? gen::named_instances("rbg-fig8").front().set
+                                : read_curves(kFixtures + "fig3_cubic.json");
+  PipelineOptions opt;
+  opt.construction = TypeParam::construction;
+  const auto r = run_pipeline<B>(set, opt);
+  ASSERT_TRUE(r.ok) << r.reason;
+  const Mesh<Rational> e = exact_copy(r.mesh);
+  std::size_t count = 0, nt = 0, nm = 0, dt = 0, dm = 0;
+  auto add = [&](const Rational& v) {
+    const std::size_t nb = sgn(v) == 0 ? 0 : mpz_sizeinbase(v.get_num_mpz_t(), 2), db = mpz_sizeinbase(v.get_den_mpz_t(), 2);
+    ++count, nt += nb, dt += db, nm = std::max(nm, nb), dm = std::max(dm, db);
+  };
+  for (const auto& p : e.control_points) add(p.x), add(p.y);
+  for (const auto& w : e.weights) add(w);
+  const auto& n = r.stats.numbers;
+  EXPECT_EQ(n.count, 2 * e.control_points.size() + e.weights.size());
+  EXPECT_EQ(n.count, count);
+  EXPECT_EQ(n.numerator_bits_total, nt);
+  EXPECT_EQ(n.numerator_bits_max, nm);
+  EXPECT_EQ(n.denominator_bits_total, dt);
+  EXPECT_EQ(n.denominator_bits_max, dm);
+  if (std::is_same_v<B, FloatBackend>) {
+    EXPECT_LE(n.numerator_bits_max, 53u);  // coordinates below 2^53: an odd significand times a power of two
+  }
+}
+
 TYPED_TEST(ConstructionTest, Fig3CornersNeedFewStep2Bisections) {
   // The corners of fig3 where RBG Sec. 3.3's lowest point of the cone
   // region is the curve's endpoint (construction_rbg.hpp, tip_base()): step
