@@ -12,39 +12,8 @@ namespace {
 /// Pieces the area enclosure of one rational loop may use (as the verifier's budget order).
 constexpr std::size_t kMaxAreaPieces = 1 << 16;
 
-bool box_excludes(const Poly<Rational>& c, const Vec2<Rational>& q) {
-  bool lx = true, gx = true, ly = true, gy = true;
-  for (const auto& p : c) {
-    lx = lx && q.x < p.x;
-    gx = gx && q.x > p.x;
-    ly = ly && q.y < p.y;
-    gy = gy && q.y > p.y;
-  }
-  return lx || gx || ly || gy;
-}
-
-/// Appends to `chain` a polygon homotopic to `c` in the plane minus q: the
-/// control polygons of sub-curves whose bounding boxes exclude q.
-bool homotopic_polygon(const Poly<Rational>& c, const Vec2<Rational>& q, int depth, std::vector<Vec2<Rational>>& out) {
-  if (box_excludes(c, q)) {
-    out.insert(out.end(), c.begin(), c.end() - 1);  // the last point starts the next piece
-    return true;
-  }
-  if (depth > 200) return false;
-  auto [l, r] = bisect(c);
-  return homotopic_polygon(l, q, depth + 1, out) && homotopic_polygon(r, q, depth + 1, out);
-}
-
-int sign(const Rational& v) { return sgn(v); }
-
-}  // namespace
-
-Rational signed_area(const std::vector<const Poly<Rational>*>& chain) {
-  Rational a = 0;
-  for (const auto* c : chain) a += integral_x_dy(*c);
-  return a;
-}
-
+/// Sign of the area of a loop: polynomial curves' integrals exactly, the
+/// rational ones (`rational[i]` set) by core/loop_area.hpp's enclosure.
 std::optional<int> loop_area_sign(const std::vector<const Poly<Rational>*>& chain,
                                   const std::vector<const HomogeneousCurve*>& rational) {
   std::vector<HomogeneousCurve> pieces;
@@ -57,6 +26,7 @@ std::optional<int> loop_area_sign(const std::vector<const Poly<Rational>*>& chai
   return area_sign(exact, std::move(pieces), kMaxAreaPieces);
 }
 
+/// Winding number of the loop around q, each curve as what it is.
 std::optional<int> winding_number(const Vec2<Rational>& q, const std::vector<const Poly<Rational>*>& chain,
                                   const std::vector<const HomogeneousCurve*>& rational) {
   std::vector<HomogeneousCurve> hs;
@@ -66,20 +36,7 @@ std::optional<int> winding_number(const Vec2<Rational>& q, const std::vector<con
   return bguard::winding_number(q, hs);
 }
 
-int winding_number(const Vec2<Rational>& q, const std::vector<const Poly<Rational>*>& chain) {
-  std::vector<Vec2<Rational>> poly;
-  for (const auto* c : chain)
-    if (!homotopic_polygon(*c, q, 0, poly)) return -1000;
-  int w = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto& a = poly[i];
-    const auto& b = poly[(i + 1) % poly.size()];
-    const int o = sign(Rational((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x)));
-    if (a.y <= q.y && b.y > q.y && o > 0) ++w;
-    else if (b.y <= q.y && a.y > q.y && o < 0) --w;
-  }
-  return w;
-}
+}  // namespace
 
 DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rational>>& curves, DomainMode requested,
                                 const std::vector<std::optional<HomogeneousCurve>>* rational) {

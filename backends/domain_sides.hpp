@@ -40,12 +40,4 @@ struct DomainSides {
 DomainSides decide_domain_sides(const CurveSet& set, const std::vector<Poly<Rational>>& curves, DomainMode requested,
                                 const std::vector<std::optional<HomogeneousCurve>>* rational = nullptr);
 
-/// Exact signed area enclosed by a closed chain of polynomial Bézier curves,
-/// each in traversal direction (Green: the sum of the integrals of x dy).
-Rational signed_area(const std::vector<const Poly<Rational>*>& chain);
-
-/// Exact winding number of the closed chain around q. Precondition: q is not
-/// on any curve of the chain (otherwise subdivision exhausts its budget and -1000 is returned).
-int winding_number(const Vec2<Rational>& q, const std::vector<const Poly<Rational>*>& chain);
-
 }  // namespace bguard

@@ -1,5 +1,7 @@
 #include "core/outline.hpp"
 
+#include "core/loop_area.hpp"
+
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
@@ -51,68 +53,6 @@ bool is_polynomial(const OutlineSegment& s) {
          std::all_of(s.weights.begin(), s.weights.end(), [&](const Rational& w) { return w == s.weights.front(); });
 }
 
-bool box_excludes(const Poly<Rational>& c, const Vec2<Rational>& q) {
-  bool lx = true, gx = true, ly = true, gy = true;
-  for (const auto& p : c) {
-    lx = lx && q.x < p.x;
-    gx = gx && q.x > p.x;
-    ly = ly && q.y < p.y;
-    gy = gy && q.y > p.y;
-  }
-  return lx || gx || ly || gy;
-}
-
-/// Appends a polygon homotopic to the segment in the plane minus q: the
-/// control polygons of sub-segments whose control boxes exclude q (a rational
-/// segment with positive weights lies in its control hull, so the straight
-/// homotopy to its control polygon stays in the box).
-bool homotopic_polygon(const HomogeneousCurve& h, const Vec2<Rational>& q, int depth, int max_depth,
-                       std::vector<Vec2<Rational>>& out) {
-  const Poly<Rational> p = euclidean_points(h);
-  if (box_excludes(p, q)) {
-    out.insert(out.end(), p.begin(), p.end() - 1);  // the last point starts the next segment
-    return true;
-  }
-  if (depth >= max_depth) return false;
-  auto [l, r] = bisect(h);
-  return homotopic_polygon(l, q, depth + 1, max_depth, out) && homotopic_polygon(r, q, depth + 1, max_depth, out);
-}
-
-/// Integral of x dy over a polynomial Bézier segment (Bernstein products).
-Rational integral_x_dy(const Poly<Rational>& c) {
-  const int n = int(c.size()) - 1;
-  Rational sum = 0;
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const Rational dy = c[j + 1].y - c[j].y;
-      if (dy == 0 || c[i].x == 0) continue;
-      sum += c[i].x * dy * binomial(n, i) * binomial(n - 1, j) / (binomial(2 * n - 1, i + j) * 2);
-    }
-  return sum * n;
-}
-
-/// Area of the convex hull of the points (monotone chain, exact).
-Rational hull_area(Poly<Rational> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return 0;
-  std::vector<Vec2<Rational>> h(2 * p.size());
-  std::size_t k = 0;
-  auto turn = [](const Vec2<Rational>& o, const Vec2<Rational>& a, const Vec2<Rational>& b) {
-    return sgn(Rational((a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)));
-  };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  Rational a = 0;
-  for (std::size_t i = 0; i + 1 < k; ++i) a += h[i].x * h[i + 1].y - h[i + 1].x * h[i].y;
-  return abs(a) / 2;
-}
 
 bool point_like(const OutlineSegment& s) {
   return std::all_of(s.poles.begin(), s.poles.end(), [&](const auto& p) { return p == s.poles.front(); });
@@ -128,54 +68,27 @@ bool fills(FillRule rule, int w) { return rule == FillRule::nonzero ? w != 0 : (
 }  // namespace
 
 bool winding_number(const Vec2<Rational>& q, const std::vector<OutlineSegment>& chain, int& w, int max_depth) {
-  Poly<Rational> all;
-  for (const auto& s : chain) all.insert(all.end(), s.poles.begin(), s.poles.end());
-  w = 0;
-  if (all.empty() || box_excludes(all, q)) return true;
-  std::vector<Vec2<Rational>> poly;
-  for (const auto& s : chain)
-    if (!homotopic_polygon(to_homogeneous(s), q, 0, max_depth, poly)) return false;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto& a = poly[i];
-    const auto& b = poly[(i + 1) % poly.size()];
-    const int o = sgn(Rational((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x)));
-    if (a.y <= q.y && b.y > q.y && o > 0) ++w;
-    else if (b.y <= q.y && a.y > q.y && o < 0) --w;
-  }
-  return true;
+  std::vector<HomogeneousCurve> hs;
+  hs.reserve(chain.size());
+  for (const auto& s : chain) hs.push_back(to_homogeneous(s));
+  const auto r = bguard::winding_number(q, hs, max_depth);  // core/loop_area.hpp
+  w = r.value_or(0);
+  return r.has_value();
 }
 
 int orientation(const std::vector<OutlineSegment>& chain, int max_rounds) {
   // Green: area = sum of the integrals of x dy. Polynomial segments exactly;
-  // a rational segment contributes its chord's integral plus the signed area
-  // between chord and curve, which lies in [-H, H] for H its control hull's
-  // area (the region lies in the hull). Bisection shrinks H (by about 1/8 per
-  // bisection for a conic arc) until the sign is certain.
+  // rational ones by core/loop_area.hpp's enclosure, bisected until the sign
+  // is certain (at most 2^min(max_rounds, 16) pieces per rational segment).
   Rational exact = 0;
   std::vector<HomogeneousCurve> rational;
   for (const auto& s : chain) {
     if (is_polynomial(s)) exact += integral_x_dy(s.poles);
     else rational.push_back(to_homogeneous(s));
   }
-  for (int round = 0;; ++round) {
-    Rational known = exact, slack = 0;
-    for (const auto& h : rational) {
-      const Poly<Rational> p = euclidean_points(h);
-      known += (p.front().x + p.back().x) * (p.back().y - p.front().y) / 2;
-      slack += hull_area(p);
-    }
-    if (known > slack) return 1;
-    if (known < -slack) return -1;
-    if (rational.empty() || round >= max_rounds) return 0;
-    std::vector<HomogeneousCurve> next;
-    next.reserve(2 * rational.size());
-    for (const auto& h : rational) {
-      auto [l, r] = bisect(h);
-      next.push_back(std::move(l));
-      next.push_back(std::move(r));
-    }
-    rational = std::move(next);
-  }
+  if (rational.empty()) return sgn(exact);
+  const std::size_t budget = rational.size() * (std::size_t(1) << std::min(max_rounds, 16));
+  return area_sign(exact, std::move(rational), budget).value_or(0);
 }
 
 ImportResult outline_to_curves(const std::vector<Shape>& shapes, const std::string& source, const OutlineOptions& opt) {
