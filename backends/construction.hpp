@@ -40,6 +40,8 @@ struct ConstructionContext {
   /// doubles failed Theorem 1's premise and were rebuilt exactly (then
   /// rounded); null: not counted.
   std::size_t* appendix_exact_placements = nullptr;
+  /// Where make_guarded() says what it measured when it fails (null: not said).
+  std::string* failure = nullptr;
 };
 
 template <class C, class B>

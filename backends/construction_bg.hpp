@@ -20,16 +20,16 @@ struct BgConstruction {
   using Context = ConstructionContext<B>;
 
   static bool guardable(const Piece<B>& p, const Context&) { return curve_axis<B>(p.c).has_value(); }
-  static bool make_guarded(Piece<B>& p, const Context& ctx) { return bguard::make_guarded(p, ctx.mu); }
+  static bool make_guarded(Piece<B>& p, const Context& ctx) { return bguard::make_guarded(p, ctx.mu, ctx.failure); }
 
   static std::string element(const Piece<B>& p, int side, const Context&, Vec2<FT>* net, FT* weights,
                              bool self_check) {
     const int n = int(p.c.size()) - 1;
     const bool ok = side == 0 ? curved_element_net<B>(p.c, p.left, net) : curved_element_net<B>(reversed(p.c), p.right, net);
     if (!ok)
-      return "has a degenerate construction (parallel lines, or the guard not above the control polygon: possible "
-             "only through rounding)";
-    if (self_check && !satisfies_prop39<B>(net, n)) return "violates the Prop. 3.9 premise (numerical degeneracy)";
+      return "has a degenerate net construction: two of its lines are parallel, or the tip is not above the "
+             "control polygon and r (Sec. 3.3.1)";
+    if (self_check && !satisfies_prop39<B>(net, n)) return "violates the Prop. 3.9 premise";
     if (weights)
       for (std::size_t k = 0; k < triangle_point_count(n); ++k) weights[k] = FT(1);
     return "";

@@ -1058,7 +1058,7 @@ struct RbgConstruction {
     } else {
       net_ok = complete_curved_net<B>(c, pl->tip, pl->rows ? *pl->rows : pl->d, pl->q, net);
     }
-    if (!net_ok) return "has a degenerate construction (parallel lines: possible only through rounding)";
+    if (!net_ok) return "has a degenerate net construction: two of its lines are parallel";
     // Theorem 1 conditions 1 and 2: row 0 carries the curve's weights, every other weight is 1.
     const std::size_t m = triangle_point_count(n);
     std::vector<FT> local(m, FT(1));
@@ -1066,7 +1066,7 @@ struct RbgConstruction {
     if (weights) std::copy(local.begin(), local.end(), weights);
     if (self_check && !rbg::satisfies_rbg_premise<B>(net, local.data(), n, pl->o))
       return "violates the premise of RBG Theorem 1 (Lemma 4 sectors, or Lemma 6: net triangles not all positively "
-             "oriented or net boundary not simple; numerical degeneracy)";
+             "oriented or net boundary not simple)";
     return "";
   }
 };

@@ -72,8 +72,18 @@ bool complete_curved_net(const Poly<typename B::FT>& c, const Vec2<typename B::F
 /// corners a = p_0, b = p_n, c = o (counter-clockwise) into `net`, in the
 /// bguard-mesh layout. Returns false if a needed intersection degenerates
 /// (parallel lines: only possible through rounding in the float backend).
+///
+/// `spread`: t_i = lower + (upper - lower) / (n - i) instead of the midpoint,
+/// with lower = max(t_{i-1}, l_i), upper = min(r_i, 1): the same cone and
+/// order conditions (strictly inside (lower, upper) for i <= n-2), but the
+/// remaining interval is shared among the remaining points. The paper's
+/// midpoints halve the gap to q_{n-1} at every i when upper = 1, so for
+/// degree 80 q_{78} lies 2^-78 of the row from q_{79}: no double net has
+/// those points distinct (smooth degree-80 and -160 curves). Only the float
+/// backend's exact fallback uses it (element_fallback.hpp).
 template <Backend B>
-bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Vec2<typename B::FT>* net) {
+bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Vec2<typename B::FT>* net,
+                        bool spread = false) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
   const int n = int(c.size()) - 1;
@@ -116,7 +126,7 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
     FT lower = t_prev, upper = 1;
     if (auto l = hit(c[i], -g.axis.s_minus); l && B::compare(*l, lower) > 0) lower = *l;
     if (auto rr = hit(c[i], g.axis.s_plus); rr && B::compare(*rr, upper) < 0) upper = *rr;
-    const FT t = (lower + upper) / FT(2);
+    const FT t = spread ? FT(lower + (upper - lower) / FT(n - i)) : FT((lower + upper) / FT(2));
     q[i] = q[0] + t * span;
     t_prev = t;
   }

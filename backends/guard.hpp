@@ -3,18 +3,25 @@
 
 #include <array>
 #include <optional>
+#include <type_traits>
 
 #include "backends/curve_axis.hpp"
+#include "backends/float_fallback.hpp"
 
 namespace bguard {
 
 /// Intersection of the lines p + s*u and q + t*v, or nullopt if parallel
-/// (decided exactly). The point is constructed in B::FT.
+/// (decided exactly). The point is constructed in B::FT; in doubles only
+/// where the rounded divisor can be trusted (float_fallback.hpp), otherwise
+/// exactly from the doubles and rounded to nearest: "not parallel" is decided
+/// on the exact cross product, which can be 2^-42 where the rounded one is 0.
 template <Backend B>
 std::optional<Vec2<typename B::FT>> intersect_lines(const Vec2<typename B::FT>& p, const Vec2<typename B::FT>& u,
                                                    const Vec2<typename B::FT>& q, const Vec2<typename B::FT>& v) {
   using FT = typename B::FT;
   if (B::sign_cross(u, v) == 0) return std::nullopt;
+  if constexpr (std::is_same_v<FT, double>)
+    if (!float_fallback::intersection_vouched(u, v)) return float_fallback::exact_intersection(p, u, q, v);
   const FT s = cross(q - p, v) / cross(u, v);
   return p + s * u;
 }

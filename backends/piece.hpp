@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
+#include <type_traits>
 #include <optional>
 #include <vector>
 
 #include "backends/envelope_intersection.hpp"
+#include "backends/exact_backend.hpp"
 #include "backends/guard.hpp"
 #include "core/rational_bezier.hpp"
 
@@ -121,14 +125,91 @@ void set_rational_form(Piece<B>& p) {
   }
 }
 
+namespace detail {
+
+/// Float: the exact-predicate check of a bg envelope [p_0, o_r, p_n, o_l]
+/// (Def. 3.5) as rounded, before it is used: convex, enclosing the control
+/// polygon (hence the curve, and with its corners both guarding triangles),
+/// p_0 and p_n strict vertices, each guard strictly on its side of the chord.
+/// Exact constructions satisfy it by construction (Sec. 3.2). Returns a
+/// bitmask of the corners whose edges fail (1: o_r / x_r, 2: o_l / x_l) and
+/// what failed first in `why`.
+template <Backend B>
+int bg_envelope_failures(const Piece<B>& p, std::string& why) {
+  const auto& E = p.envelope;
+  int bad = 0;
+  for (std::size_t e = 0; e < 4; ++e) {
+    const auto& a = E[e];
+    const auto& b = E[(e + 1) % 4];
+    const int corner = e < 2 ? 1 : 2;  // edges 0, 1 end or start at o_r; 2, 3 at o_l
+    if (a == b) continue;
+    for (std::size_t i = 1; i + 1 < p.c.size(); ++i)
+      if (B::orientation(a, b, p.c[i]) < 0) {
+        if (!bad) why = "control point " + std::to_string(i) + " lies outside envelope edge " + std::to_string(e);
+        bad |= corner;
+        break;
+      }
+    for (std::size_t k = 0; k < 4; ++k)
+      if (B::orientation(a, b, E[k]) < 0) {
+        if (!bad) why = "the envelope is not convex at its edge " + std::to_string(e);
+        bad |= corner;
+        break;
+      }
+  }
+  if (B::orientation(E[3], E[0], E[1]) <= 0 || B::orientation(E[1], E[2], E[3]) <= 0) {
+    if (!bad) why = "an end point of the curve is not a strict envelope vertex";
+    bad |= 3;
+  }
+  if (p.guard_left && B::orientation(p.c.front(), p.c.back(), p.left.o) <= 0) {
+    if (!bad) why = "the left guard is not strictly left of the chord";
+    bad |= 2;
+  }
+  if (p.guard_right && B::orientation(p.c.back(), p.c.front(), p.right.o) <= 0) {
+    if (!bad) why = "the right guard is not strictly right of the chord";
+    bad |= 1;
+  }
+  return bad;
+}
+
+/// The envelope, tips, normal and height from the two side guards.
+template <Backend B>
+void set_envelope(Piece<B>& p) {
+  using FT = typename B::FT;
+  p.height = envelope_height<B>(p.left, p.right);
+  // One-sided envelope (closed mode, Sec. 3.4 Remark "closed domain"): the
+  // unguarded side keeps the parallelogram corner x, which still encloses
+  // the control polygon and hence the curve.
+  const Vec2<FT>& ol = p.guard_left ? p.left.o : p.left.x;
+  const Vec2<FT>& orr = p.guard_right ? p.right.o : p.right.x;
+  p.envelope = {p.c.front(), orr, p.c.back(), ol};
+  p.tip = {p.left.o, p.right.o};
+  p.normal = p.left.axis.n;
+}
+
+}  // namespace detail
+
 /// Computes guards, envelope and box of a guardable piece. Precondition:
 /// curve_axis(p.c) exists and p.w_hat > 0. Returns false if the float
-/// backend produced a non-finite or degenerate construction.
+/// backend produced a non-finite or degenerate construction (with what was
+/// measured in `why`, when given).
+///
+/// Float (float_fallback.hpp): the rounded envelope is checked with exact
+/// predicates (detail::bg_envelope_failures). When it fails, both guards
+/// are constructed exactly from the piece's doubles and rounded to nearest;
+/// when that fails too (a corner on an envelope edge in exact numbers, such
+/// as the unguarded corner x of a piece whose first control vector is s^-,
+/// is off that edge by half an ulp after rounding), the failing corner is
+/// moved outward along its side's normal by 2^k ulps, k = 0, 1, ..., until
+/// the check holds (the envelope only grows). Each is counted as a guard
+/// fallback.
 template <Backend B>
-bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
+bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = nullptr) {
   using FT = typename B::FT;
   const auto ax = curve_axis<B>(p.c);
-  if (!ax) return false;
+  if (!ax) {
+    if (why) *why = "the piece is not guardable (Def. 3.1)";
+    return false;
+  }
   // The reversed curve's control vectors are the negated ones in reverse
   // order; a half-turn keeps their angular order, so its extreme vectors are
   // -s^- (clockwise-most) and -s^+, and its axis and normal are -d and -n
@@ -141,16 +222,64 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu) {
   rax.n = -ax->n;
   p.left = left_guard<B>(p.c, *ax, mu, p.w_hat);
   p.right = left_guard<B>(rc, rax, mu, p.w_hat);
-  p.height = envelope_height<B>(p.left, p.right);
-  // One-sided envelope (closed mode, Sec. 3.4 Remark "closed domain"): the
-  // unguarded side keeps the parallelogram corner x, which still encloses
-  // the control polygon and hence the curve.
-  const Vec2<FT>& ol = p.guard_left ? p.left.o : p.left.x;
-  const Vec2<FT>& orr = p.guard_right ? p.right.o : p.right.x;
-  p.envelope = {p.c.front(), orr, p.c.back(), ol};
-  p.tip = {p.left.o, p.right.o};
-  p.normal = p.left.axis.n;
-  if (!finish_envelope(p)) return false;
+  detail::set_envelope(p);
+  if constexpr (std::is_same_v<FT, double>) {
+    std::string failed;
+    int bad = 0;
+    auto finite = [&] {
+      for (const auto& v : p.envelope)
+        if (!B::is_finite(v.x) || !B::is_finite(v.y)) return false;
+      return B::is_finite(p.height);
+    };
+    if (!finite() || (bad = detail::bg_envelope_failures(p, failed)) != 0) {
+      ++fallback_stats().guards;
+      // The same guards from the same doubles in exact numbers (Sec. 3.2), rounded to nearest.
+      using E = ExactBackend;
+      const Poly<Rational> ce = convert_poly<Rational>(p.c);
+      const auto eax = curve_axis<E>(ce);
+      if (!eax) {
+        if (why) *why = "the piece is not guardable in exact numbers";
+        return false;
+      }
+      CurveAxis<E> erax;
+      erax.s_minus = -eax->s_minus;
+      erax.s_plus = -eax->s_plus;
+      erax.d = -eax->d;
+      erax.n = -eax->n;
+      const Rational emu = rational_from_double(mu), ew = rational_from_double(p.w_hat);
+      const SideGuard<E> el = left_guard<E>(ce, *eax, emu, ew), er = left_guard<E>(reversed(ce), erax, emu, ew);
+      p.left.x = convert<double>(el.x);
+      p.left.o = convert<double>(el.o);
+      p.right.x = convert<double>(er.x);
+      p.right.o = convert<double>(er.o);
+      detail::set_envelope(p);
+      failed.clear();
+      bad = finite() ? detail::bg_envelope_failures(p, failed) : 3;
+      for (int k = 0; bad != 0 && k < 64; ++k) {
+        for (int side = 0; side < 2; ++side) {
+          if (!(bad & (side == 0 ? 2 : 1))) continue;
+          SideGuard<B>& g = side == 0 ? p.left : p.right;
+          Vec2<FT>& corner = (side == 0 ? p.guard_left : p.guard_right) ? g.o : g.x;
+          const double ulp = std::max(std::fabs(corner.x), std::fabs(corner.y)) * 0x1p-52 + 0x1p-1074;
+          corner = corner + std::ldexp(ulp, k) * g.axis.n;
+        }
+        detail::set_envelope(p);
+        failed.clear();
+        bad = finite() ? detail::bg_envelope_failures(p, failed) : 3;
+      }
+      if (bad != 0) {
+        if (why)
+          *why = "the guards constructed exactly from the piece's doubles and rounded (then moved outward by up to "
+                 "2^63 ulps) still fail the envelope check: " +
+                 failed;
+        return false;
+      }
+    }
+  }
+  if (!finish_envelope(p)) {
+    if (why) *why = "an envelope vertex is not finite";
+    return false;
+  }
   return B::is_finite(p.height);
 }
 

@@ -8,6 +8,7 @@
 #include "backends/construction_bg.hpp"
 #include "backends/construction_rbg.hpp"
 #include "backends/domain_sides.hpp"
+#include "backends/element_fallback.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/resolve_envelope_conflicts.hpp"
 #include "backends/straight_element.hpp"
@@ -75,11 +76,13 @@ class Mesher {
         current_ = st.step;
         stage_ = &res_.stats.stage(st.key);
         const PredicateStats before = predicate_stats();
+        const FallbackStats fb_before = fallback_stats();
         const auto t0 = Clock::now();
         ok = (this->*st.fn)();
         stage_->ms = ms_since(t0);
         stage_->predicates.invocations = predicate_stats().invocations - before.invocations;
         stage_->predicates.exact_fallbacks = predicate_stats().exact_fallbacks - before.exact_fallbacks;
+        count_constructions(fb_before);
         if (!ok) break;
       }
       if (ok) {
@@ -103,6 +106,21 @@ class Mesher {
     res_.failed_step = s;
     res_.reason = std::move(why);
     return false;
+  }
+
+  /// The float backend's exact constructions during the stage (float_fallback.hpp),
+  /// as stage counters beside the predicates' exact fallbacks.
+  void count_constructions(const FallbackStats& before) {
+    if constexpr (std::is_same_v<FT, double>) {
+      if (current_ == Step::input) return;
+      const FallbackStats& now = fallback_stats();
+      stage_->count("exact_intersections") = now.intersections - before.intersections;
+      if (current_ <= Step::resolve_envelope_conflicts) stage_->count("exact_guards") = now.guards - before.guards;
+      if (current_ >= Step::curved_elements) {
+        stage_->count("exact_nets") = now.nets - before.nets;
+        stage_->count("det_certified_nets") = now.det_certified - before.det_certified;
+      }
+    }
   }
 
   // --- input: format constraints of the polynomial pipeline, Sec. 3.1 checks, domain sides
@@ -207,9 +225,15 @@ class Mesher {
         Piece<B>& p = pieces_[i];
         p.w_hat = B::norm(p.c.front() - p.c.back());
         res_.stats.max_depth = std::max(res_.stats.max_depth, p.depth);
-        if (!C::make_guarded(p, ctx_))
-          return fail(Step::bisect_until_guardable, curve_label(set_, k) + ": degenerate guard construction on [" +
-                                                        rational_to_string(p.s0) + ", " + rational_to_string(p.s1) + "]");
+        std::string measured;
+        ctx_.failure = &measured;
+        const bool guarded = C::make_guarded(p, ctx_);
+        ctx_.failure = nullptr;
+        if (!guarded)
+          return fail(Step::bisect_until_guardable,
+                      curve_label(set_, k) + ": the guard construction on [" + rational_to_string(p.s0) + ", " +
+                          rational_to_string(p.s1) + "] degenerated: " +
+                          (measured.empty() ? std::string("the element placement is empty") : measured));
       }
     }
     stage_->count("pieces") = pieces_.size();
@@ -370,8 +394,11 @@ class Mesher {
       const GuardTri& gt = guards_[g];
       const Piece<B>& p = pieces_[gt.piece];
       V* net = &curved_nets_[g * m];
-      const std::string why =
+      std::string why =
           C::element(p, gt.side, ctx_, net, rational_ ? &curved_weights_[g * m] : nullptr, self_check_);
+      if constexpr (std::is_same_v<FT, double>)
+        if (!why.empty() && self_check_)  // the certified path (element_fallback.hpp)
+          why = exact_curved_element<C>(p, gt.side, ctx_, net, rational_ ? &curved_weights_[g * m] : nullptr, n);
       if (!why.empty())
         return fail(Step::curved_elements, curve_label(set_, p.curve) + ": guarding triangle on [" +
                                                rational_to_string(p.s0) + ", " + rational_to_string(p.s1) + "] (" +
@@ -416,9 +443,17 @@ class Mesher {
         }
       }
       straight_interior(f, net);
-      if (self_check_ && !satisfies_prop39<B>(net, n))
-        return fail(Step::straight_elements, "straight triangle " + std::to_string(s) +
-                                                 " violates the Prop. 3.9 premise (numerical degeneracy)");
+      if (self_check_ && !satisfies_prop39<B>(net, n)) {
+        std::string why = "its net violates the Prop. 3.9 premise";
+        if constexpr (std::is_same_v<FT, double>)  // the certified path (element_fallback.hpp)
+          why = exact_straight_element(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], n, net);
+        if (!why.empty())
+          return fail(Step::straight_elements,
+                      "straight triangle " + std::to_string(s) + " with corners " +
+                          float_fallback::point_string(convert<double>(vertices_[f[0]])) + ", " +
+                          float_fallback::point_string(convert<double>(vertices_[f[1]])) + ", " +
+                          float_fallback::point_string(convert<double>(vertices_[f[2]])) + ": " + why);
+      }
     }
     res_.stats.straight_elements = straight_.size();
     stage_->count("elements") = straight_.size();

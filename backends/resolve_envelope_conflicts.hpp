@@ -92,10 +92,13 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const Cons
       n_bisections += more;
     }
     for (Piece<B>& child : children) {
-      if (!C::make_guarded(child, ctx))
-        return "curve " + std::to_string(child.curve) + ": bisection produced a sub-curve on [" +
-               rational_to_string(child.s0) + ", " + rational_to_string(child.s1) +
-               "] with a degenerate element construction (numerical rounding; exact constructions never degenerate)";
+      std::string measured;
+      ConstructionContext<B> cctx = ctx;
+      cctx.failure = &measured;
+      if (!C::make_guarded(child, cctx))
+        return "curve " + std::to_string(child.curve) + ": the guard construction on the sub-curve [" +
+               rational_to_string(child.s0) + ", " + rational_to_string(child.s1) + "] degenerated: " +
+               (measured.empty() ? std::string("the element placement is empty") : measured);
     }
     for (Piece<B>& child : children) {
       const std::size_t id = pieces.size();
@@ -128,12 +131,23 @@ std::string resolve_envelope_conflicts(std::vector<Piece<B>>& pieces, const Cons
       // below its resolution (curves that rounding brought within a few
       // ulps): fail now, naming both curves, instead of bisecting on.
       if (const Piece<B>& big = pieces[bisect_j ? j : i]; !above_resolution(big)) {
+        // What was measured: the two pieces, whether they share an end
+        // point, where, and the height that is below the resolution.
         const Box2& b = big.box;
-        return "curves " + std::to_string(pieces[i].curve) + " and " + std::to_string(pieces[j].curve) +
-               ": their envelopes still overlap near (" + std::to_string((b.xmin + b.xmax) / 2) + ", " +
-               std::to_string((b.ymin + b.ymax) / 2) + ") with envelope heights below the " + B::name +
-               " backend's resolution there (the curves are within a few ulps of each other after rounding); the "
-               "exact backend meshes this input";
+        auto piece = [](const Piece<B>& q) {
+          return "curve " + std::to_string(q.curve) + " on [" + rational_to_string(q.s0) + ", " +
+                 rational_to_string(q.s1) + "]";
+        };
+        const Piece<B>& a = pieces[i];
+        const Piece<B>& c = pieces[j];
+        const bool share = a.c.front() == c.c.front() || a.c.front() == c.c.back() || a.c.back() == c.c.front() ||
+                           a.c.back() == c.c.back();
+        return "the envelopes of " + piece(a) + " and " + piece(c) + (share ? " (which share an end point)" : "") +
+               " overlap near (" + double_to_string((b.xmin + b.xmax) / 2) + ", " +
+               double_to_string((b.ymin + b.ymax) / 2) + "), and the taller one's height " +
+               double_to_string(B::to_interval(big.height).second) + " is below the " + B::name +
+               " backend's resolution at those coordinates (2^-46 of their size along its normal): bisection "
+               "cannot separate them";
       }
       if (std::string err = bisect_at(bisect_j ? j : i); !err.empty()) return err;
       if (!bisect_j) break;  // i is gone; its children are queued
