@@ -51,6 +51,12 @@ piece is regular and simple), and every pair of pieces is proven disjoint by
 separating directions with subdivision, or, at a permitted shared end point,
 by disjoint tangent cones.  Inputs that cannot be certified are regenerated.
 
+Moved copies (issue 11): every valid input that the exact backend meshes is
+also meshed, on both backends, as --moved copies (default 4): shifted by
+(0, -317), by (1000, 0) and by minus its bounding-box centre (across 0),
+scaled by 2^-20 and 2^12 (exact "p/q" arithmetic; the float backend rounds).
+They run as family "<family>+moved" with the same checks.
+
 What is flagged as a BUG (input kept in BUGS/ with a README line):
   crash / signal / exit 6; timeout; exit code outside {0,3,4,5}; an output file
   left behind on failure (or stray temporary files); an invalid input accepted;
@@ -60,6 +66,10 @@ What is flagged as a BUG (input kept in BUGS/ with a README line):
   --exact-conformance: failing regularity / continuity, or partition in bbox mode);
   exact and float disagreeing on exit 3; a curve-specific refusal whose message
   does not name an offending curve ("curve N"); verify exit not in {0,1}.
+float exit 4 where exact meshes the same input (float-only-failure), unless the reason
+is one of the measured unrepresentable kinds (the exact net rounded to doubles certified
+irregular, envelopes below the float resolution, the rounded input violating Sec. 3.1):
+those are listed in summary.json as "unrepresentable".
 Recorded, not flagged: float exit 4 (honest failure, rate and step reported);
 with --exact-conformance, float conformance findings (edge_not_on_curve /
 coverage / area_mismatch ...), counted per check code.
@@ -1527,6 +1537,40 @@ def generate(rng, family):
 # ----------------------------------------------------------------------------
 
 
+MOVES = [("shift (0, -317)", F(1), (F(0), F(-317))), ("shift (1000, 0)", F(1), (F(1000), F(0))),
+         ("shift across 0", F(1), None), ("scale 2^-20", F(1, 2 ** 20), (F(0), F(0))),
+         ("scale 2^12", F(2 ** 12), (F(0), F(0)))]
+
+
+def moved_case(case, k):
+    """The k-th moved copy of a valid case (MOVES), or None when out of range."""
+    name, sc, off = MOVES[k % len(MOVES)]
+    pts = [fr(v) for c in case["curves"] for p in c["poles"] for v in p]
+    xs = [fr(p[0]) for c in case["curves"] for p in c["poles"]]
+    ys = [fr(p[1]) for c in case["curves"] for p in c["poles"]]
+    if not pts:
+        return None
+    if off is None:  # minus the bounding-box centre, plus a third of its extent: straddles both axes
+        off = (-(min(xs) + max(xs)) / 2 + (max(xs) - min(xs)) / 3, -(min(ys) + max(ys)) / 2 + (max(ys) - min(ys)) / 3)
+    out = dict(case)
+    out["curves"] = []
+    for c in case["curves"]:
+        d = dict(c)
+        d["poles"] = [(sc * fr(p[0]) + off[0], sc * fr(p[1]) + off[1]) for p in c["poles"]]
+        if d.get("type") == "Line":
+            d["type"] = None
+        out["curves"].append(d)
+    if not in_range(out["curves"]):
+        return None
+    out["variant"] = case["variant"] + " moved:" + name
+    out["fmt"] = "bguard"
+    out["domain"] = case.get("domain") or "auto"
+    return out
+
+
+UNREPRESENTABLE = ("certified irregular", "backend's resolution", "rounded to the float backend's numbers")
+
+
 def run(cmd, timeout):
     """Runs cmd; on timeout sends SIGTERM (as `timeout` or Ctrl-C would, so
     bguard can remove its temporary file), then SIGKILL after 10 s."""
@@ -1668,6 +1712,15 @@ def run_case(args, case, cdir):
                     bug("float-" + "-".join(bad), "float mesh fails %s: %s" % (bad, codes))
     # acceptance must agree between backends
     rcs = {b: res["backends"][b]["rc"] for b in res["backends"]}
+    if rcs.get("exact") == 0 and rcs.get("float") == 4:
+        reason = res["backends"]["float"].get("reason") or ""
+        if any(u in reason for u in UNREPRESENTABLE):
+            res["unrepresentable"] = reason
+        else:
+            res["bugs"].append({"backend": "float", "kind": "float-only-failure",
+                                "detail": "exact meshes, float exit 4: step %s: %s" % (
+                                    res["backends"]["float"].get("failed_step"), reason),
+                                "cmd": res["backends"]["float"]["cmd"]})
     if "exact" in rcs and "float" in rcs and (rcs["exact"] == 3) != (rcs["float"] == 3):
         res["bugs"].append({"backend": "both", "kind": "acceptance-mismatch",
                             "detail": "exact exit %s, float exit %s" % (rcs["exact"], rcs["float"]),
@@ -1705,6 +1758,8 @@ def main():
     ap.add_argument("--keep-meshes", action="store_true")
     ap.add_argument("--bugs-dir", default=None)
     ap.add_argument("--start", type=int, default=0, help="first case number (to rerun a slice)")
+    ap.add_argument("--moved", type=int, default=4,
+                    help="moved / scaled copies of every valid input that exact meshes (0: none)")
     ap.add_argument("--exact-conformance", action="store_true",
                     help="verify float meshes in exact conformance mode (expect edge_not_on_curve findings)")
     args = ap.parse_args()
@@ -1720,7 +1775,7 @@ def main():
     readme = os.path.join(bugs_dir, "README.md")
     t_start = time.time()
     summary = {"seed": args.seed, "count": 0, "families": {}, "outcomes": {}, "float_codes": {},
-               "exact_codes": {}, "bugs": [], "generator_failures": []}
+               "exact_codes": {}, "bugs": [], "generator_failures": [], "unrepresentable": []}
     for n in range(args.start, args.count):
         if args.time_budget and time.time() - t_start > args.time_budget:
             print("time budget reached after %d cases" % summary["count"])
@@ -1741,57 +1796,68 @@ def main():
             case["extra"] += ["--self-check", "always"]
         if case.get("closed") and case["expect"] == "valid" and rng.random() < 0.15:
             case["extra"] += ["--domain", "bbox"]
-        name = "%04d-%s" % (n, family)
-        cdir = os.path.join(cases_dir, name)
-        if os.path.exists(cdir):
-            shutil.rmtree(cdir)
-        os.makedirs(cdir)
-        write_input(os.path.join(cdir, "input.json"), case["curves"], case["fmt"], case["domain"], case.get("raw"))
-        meta = {k: case.get(k) for k in ("family", "variant", "fmt", "domain", "expect", "offending", "certificate",
-                                          "mu", "extra")}
-        res = run_case(args, case, cdir)
-        meta["results"] = res
-        with open(os.path.join(cdir, "meta.json"), "w") as f:
-            json.dump(meta, f, indent=1, default=str)
-        summary["count"] += 1
-        fs = summary["families"].setdefault(family, {"inputs": 0, "expect": {}, "variants": {}})
-        fs["inputs"] += 1
-        fs["expect"][case["expect"]] = fs["expect"].get(case["expect"], 0) + 1
-        vk = case["variant"].split(" ")[0]
-        fs["variants"][vk] = fs["variants"].get(vk, 0) + 1
-        line = []
-        for b, r in res["backends"].items():
-            k = outcome_key(r)
-            o = summary["outcomes"].setdefault(b, {}).setdefault(family, {})
-            o[k] = o.get(k, 0) + 1
-            codes = r.get("verify", {}).get("codes", {})
-            tgt = summary["float_codes" if b == "float" else "exact_codes"]
-            for c, cnt in codes.items():
-                e = tgt.setdefault(c, {"cases": 0, "findings": 0})
-                e["cases"] += 1
-                e["findings"] += cnt
-            line.append("%s:%s" % (b, k))
-        if res["bugs"]:
-            bdir = os.path.join(bugs_dir, name)
-            if os.path.exists(bdir):
-                shutil.rmtree(bdir)
-            shutil.copytree(cdir, bdir)
-            with open(readme, "a") as f:
+        def one(case, name, family):
+            cdir = os.path.join(cases_dir, name)
+            if os.path.exists(cdir):
+                shutil.rmtree(cdir)
+            os.makedirs(cdir)
+            write_input(os.path.join(cdir, "input.json"), case["curves"], case["fmt"], case["domain"], case.get("raw"))
+            meta = {k: case.get(k) for k in ("family", "variant", "fmt", "domain", "expect", "offending", "certificate",
+                                              "mu", "extra")}
+            res = run_case(args, case, cdir)
+            meta["results"] = res
+            if res.get("unrepresentable"):
+                summary["unrepresentable"].append({"case": name, "reason": res["unrepresentable"]})
+            with open(os.path.join(cdir, "meta.json"), "w") as f:
+                json.dump(meta, f, indent=1, default=str)
+            summary["count"] += 1
+            fs = summary["families"].setdefault(family, {"inputs": 0, "expect": {}, "variants": {}})
+            fs["inputs"] += 1
+            fs["expect"][case["expect"]] = fs["expect"].get(case["expect"], 0) + 1
+            vk = case["variant"].split(" ")[0]
+            fs["variants"][vk] = fs["variants"].get(vk, 0) + 1
+            line = []
+            for b, r in res["backends"].items():
+                k = outcome_key(r)
+                o = summary["outcomes"].setdefault(b, {}).setdefault(family, {})
+                o[k] = o.get(k, 0) + 1
+                codes = r.get("verify", {}).get("codes", {})
+                tgt = summary["float_codes" if b == "float" else "exact_codes"]
+                for c, cnt in codes.items():
+                    e = tgt.setdefault(c, {"cases": 0, "findings": 0})
+                    e["cases"] += 1
+                    e["findings"] += cnt
+                line.append("%s:%s" % (b, k))
+            if res["bugs"]:
+                bdir = os.path.join(bugs_dir, name)
+                if os.path.exists(bdir):
+                    shutil.rmtree(bdir)
+                shutil.copytree(cdir, bdir)
+                with open(readme, "a") as f:
+                    for bg in res["bugs"]:
+                        f.write("- %s [%s/%s] %s (%s; expect %s): %s -- `%s`\n" % (
+                            name, bg["backend"], bg["kind"], family, case["variant"], case["expect"],
+                            bg["detail"].replace("\n", " ")[:400], bg["cmd"]))
                 for bg in res["bugs"]:
-                    f.write("- %s [%s/%s] %s (%s; expect %s): %s -- `%s`\n" % (
-                        name, bg["backend"], bg["kind"], family, case["variant"], case["expect"],
-                        bg["detail"].replace("\n", " ")[:400], bg["cmd"]))
-            for bg in res["bugs"]:
-                summary["bugs"].append({"case": name, "input": os.path.join(bdir, "input.json"),
-                                        "family": family, "variant": case["variant"], **bg})
-        elif not args.keep_meshes:
-            for b in args.backends:
-                p = os.path.join(cdir, "mesh-%s.json" % b)
-                if os.path.exists(p):
-                    os.remove(p)
-        print("[%04d] %-10s %-38s %-7s %s%s" % (n, family, case["variant"][:38], case["expect"], " ".join(line),
-                                               ("  BUG: " + ",".join(sorted({b["kind"] for b in res["bugs"]})))
-                                               if res["bugs"] else ""), flush=True)
+                    summary["bugs"].append({"case": name, "input": os.path.join(bdir, "input.json"),
+                                            "family": family, "variant": case["variant"], **bg})
+            elif not args.keep_meshes:
+                for b in args.backends:
+                    p = os.path.join(cdir, "mesh-%s.json" % b)
+                    if os.path.exists(p):
+                        os.remove(p)
+            print("[%04d] %-10s %-38s %-7s %s%s" % (n, family, case["variant"][:38], case["expect"], " ".join(line),
+                                                   ("  BUG: " + ",".join(sorted({b["kind"] for b in res["bugs"]})))
+                                                   if res["bugs"] else ""), flush=True)
+            return res
+
+        res = one(case, "%04d-%s" % (n, family), family)
+        if args.moved and case["expect"] == "valid" and case.get("raw") is None and \
+                res["backends"].get("exact", {}).get("rc") == 0:
+            for k in range(args.moved):
+                mc = moved_case(case, (n + k) % len(MOVES))
+                if mc is not None:
+                    one(mc, "%04d-%s-moved%d" % (n, family, k), family + "+moved")
     summary["seconds"] = round(time.time() - t_start, 1)
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1, default=str)
@@ -1813,6 +1879,9 @@ def main():
     for bg in summary["bugs"]:
         kinds[bg["kind"]] = kinds.get(bg["kind"], 0) + 1
     print("bugs: %d (%s); see %s" % (len(summary["bugs"]), kinds, readme))
+    print("float-only failures of the unrepresentable kind: %d" % len(summary["unrepresentable"]))
+    for u in summary["unrepresentable"]:
+        print("    %s: %s" % (u["case"], u["reason"][:300]))
     if summary["generator_failures"]:
         print("generator failures: %d" % len(summary["generator_failures"]))
     return 0
