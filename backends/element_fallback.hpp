@@ -141,7 +141,7 @@ std::string exact_curved_element(const Piece<FloatBackend>& p, int side, const C
   } else {
     if (rbg::satisfies_rbg_premise<FloatBackend>(net, w.data(), n, o)) return "";
     return detail::certify_rounded_net(net, weights ? w.data() : nullptr, n,
-                                       "the premise of RBG Theorem 1 (Lemma 4 sectors, Lemma 6 orientation)");
+                                       "the premise of RBG Theorem 1 (Lemma 4 sectors, Lemma 6 orientation and simple boundary)");
   }
 }
 
