@@ -1,12 +1,15 @@
 // bguard verify MESH.json --curves INPUT.json [--report REPORT.json] [--conformance exact|rounded]
+// bguard verify MESH.msh [--report REPORT.json]   (gmsh Lagrange triangles: cli/verify_msh.cpp)
 // Exit codes (core/errors.hpp): 0 certified; 1 invalid or undecided; 2 usage;
 // 3 invalid input file; 5 I/O error.
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/verify_msh.hpp"
 #include "core/curve_io.hpp"
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
@@ -21,6 +24,9 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "usage: bguard verify MESH.json --curves INPUT.json [--report REPORT.json]\n"
                "       [--conformance exact|rounded] [--domain auto|closed|bbox] [--max-subdivisions N] [--no-quality]\n"
+               "       bguard verify MESH.msh [--report REPORT.json] [--max-subdivisions N] [--no-quality]\n"
+               "  MESH.msh: gmsh MSH 4.1 / 2.2 ASCII Lagrange triangles (orders 1-10); one verdict per element\n"
+               "            (regularity and shared edges only: the file carries no curves, so no --curves)\n"
                "  --domain: the mode the mesh must have (default: the curves file's; pass the\n"
                "            --domain given to bguard mesh when it overrode the file)\n"
                "  --conformance rounded: curve edges must be the nearest doubles of the input\n"
@@ -70,6 +76,18 @@ int run_verify(int argc, char** argv) {
     }
   }
   if (mesh_path.empty()) return usage("missing MESH.json");
+  const bool msh = mesh_path.size() >= 4 && [&] {
+    std::string ext = mesh_path.substr(mesh_path.size() - 4);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".msh";
+  }();
+  if (msh) {
+    if (!curves_path.empty())
+      return usage("--curves is not supported with an .msh mesh: the file does not say which curve an edge lies on");
+    if (opt.conformance != verify::ConformanceMode::exact || opt.domain != DomainMode::auto_detect)
+      return usage("--conformance and --domain need --curves, which an .msh mesh does not support");
+    return run_verify_msh(mesh_path, report_path, opt);
+  }
   if (curves_path.empty()) return usage("missing --curves INPUT.json");
   Mesh<Rational> mesh;
   CurveSet curves;

@@ -549,9 +549,12 @@ FilterOutcome rational_coefficients_fixed_point(const Tables& T, const RationalT
 
 // --- exact adaptive subdivision -------------------------------------------
 
+/// A sub-triangle's coefficient net and its vertices (barycentric points of
+/// the element) in the order of the net's corners (m,0,0), (0,m,0), (0,0,m).
 struct Leaf {
   std::vector<Rational> c;
   Rational min;
+  std::array<std::array<Rational, 3>, 3> v;
 };
 
 struct LeafOrder {
@@ -595,6 +598,28 @@ bool corner_nonpositive(const std::vector<Rational>& c, int m) {
          sgn(c[bernstein_index(m, 0, 0)]) <= 0;
 }
 
+/// Records the smallest corner value of a leaf (known to be <= 0) as the witness.
+void set_witness(const Leaf& leaf, int m, ElementBound& r) {
+  const std::size_t at[3] = {bernstein_index(m, m, 0), bernstein_index(m, 0, m), bernstein_index(m, 0, 0)};
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (leaf.c[at[k]] < leaf.c[at[best]]) best = k;
+  r.has_witness = true;
+  r.witness = leaf.v[std::size_t(best)];
+  r.witness_value = leaf.c[at[best]];
+}
+
+/// Vertices of the children of bisect(): P = (B + C) / 2, (P, A, B) and (P, C, A).
+void bisect_vertices(const Leaf& leaf, Leaf& a, Leaf& b) {
+  std::array<Rational, 3> p;
+  for (int k = 0; k < 3; ++k) {
+    p[k] = leaf.v[1][k] + leaf.v[2][k];
+    mpq_div_2exp(p[k].get_mpq_t(), p[k].get_mpq_t(), 1);
+  }
+  a.v = {p, leaf.v[0], leaf.v[1]};
+  b.v = {p, leaf.v[2], leaf.v[0]};
+}
+
 }  // namespace
 
 double round_down(const Rational& q) { return enclose(q).inf(); }
@@ -606,6 +631,7 @@ ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const 
   auto root = std::make_shared<Leaf>();
   root->c = std::move(coeffs);
   root->min = min_of(root->c);
+  root->v = {std::array<Rational, 3>{1, 0, 0}, std::array<Rational, 3>{0, 1, 0}, std::array<Rational, 3>{0, 0, 1}};
   if (sgn(root->min) > 0) {
     r.status = ElementStatus::certified_regular;
     r.lower_bound = round_down(root->min);
@@ -614,6 +640,7 @@ ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const 
   if (corner_nonpositive(root->c, m) || m == 0) {
     r.status = ElementStatus::certified_irregular;
     r.lower_bound = round_down(root->min);
+    set_witness(*root, m, r);
     return r;
   }
   // Leaves with a non-positive coefficient, smallest minimum first (refining
@@ -629,6 +656,7 @@ ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const 
     open.pop();
     auto a = std::make_shared<Leaf>(), b = std::make_shared<Leaf>();
     bisect(leaf->c, m, a->c, b->c);
+    bisect_vertices(*leaf, *a, *b);
     ++splits;
     for (auto& ch : {a, b}) {
       ch->min = min_of(ch->c);
@@ -637,6 +665,7 @@ ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const 
         have_done = true;
       } else if (corner_nonpositive(ch->c, m)) {
         r.status = ElementStatus::certified_irregular;
+        set_witness(*ch, m, r);
         Rational lb = ch->min;
         if (!open.empty() && open.top()->min < lb) lb = open.top()->min;
         if (leaf->min < lb) lb = leaf->min;

@@ -45,6 +45,7 @@
 // coefficient that is exactly 0 is never decided by a filter.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -87,6 +88,15 @@ struct ElementBound {
   std::size_t subdivisions = 0;
   bool exact = false;             ///< decided by exact arithmetic (not the filter)
   bool nonpositive_weight = false;  ///< rational: some weight <= 0 (status irregular)
+  /// Irregular elements decided by the exact path: a point where det J <= 0
+  /// (rational: W^3 det J <= 0), as barycentric (la, lb, lc) = (1-u-v, u, v),
+  /// and the exact value there. It is a corner of the element or of the
+  /// sub-triangle of the subdivision whose corner coefficient (= the value at
+  /// that corner) was found <= 0. The rational filters' irregular verdicts
+  /// (a corner coefficient certainly < 0) carry no witness.
+  bool has_witness = false;
+  std::array<Rational, 3> witness;
+  Rational witness_value;
 };
 
 /// Degree of the polynomial whose sign is certified: 2n-2 (polynomial) or 3n-3 (rational).

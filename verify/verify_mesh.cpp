@@ -55,6 +55,15 @@ bool VerifyReport::has(const std::string& name, const std::string& code) const {
 
 namespace {
 
+/// A rational for a message: exact when short, else its double ("~x").
+std::string short_rational(const Rational& q) {
+  std::string s = rational_to_string(q);
+  if (s.size() <= 40) return s;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "~%.17g", q.get_d());
+  return buf;
+}
+
 nlohmann::json num(double v) {
   if (std::isfinite(v)) return v;
   return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
@@ -129,6 +138,11 @@ std::string VerifyReport::to_json() const {
             {"lower_bound", num(e.lower_bound)},
             {"subdivisions", e.subdivisions},
             {"exact", e.exact}};
+    if (e.has_witness)
+      je["witness"] = {{"barycentric", {rational_to_string(e.witness[0]), rational_to_string(e.witness[1]),
+                                        rational_to_string(e.witness[2])}},
+                       {"value", rational_to_string(e.witness_value)},
+                       {"value_double", num(e.witness_value.get_d())}};
     if (quality_computed) {
       je["min_scaled_jacobian"] = num(e.quality.min_scaled_jacobian);
       je["max_conformal_distortion"] = num(e.quality.max_conformal_distortion);
@@ -140,9 +154,9 @@ std::string VerifyReport::to_json() const {
   return j.dump(1) + "\n";
 }
 
-VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, const VerifyOptions& opt) {
-  const auto start = std::chrono::steady_clock::now();
-  VerifyReport rep;
+namespace {
+
+CheckResult check_regularity(const Mesh<Rational>& mesh, const VerifyOptions& opt, VerifyReport& rep) {
   CheckResult reg;
   reg.name = "regularity";
   reg.note = "det J Bernstein coefficients (interval filter, exact fallback, exact subdivision up to " +
@@ -156,13 +170,22 @@ VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, con
     e.lower_bound = b.lower_bound;
     e.subdivisions = b.subdivisions;
     e.exact = b.exact;
+    e.has_witness = b.has_witness;
+    if (b.has_witness) {
+      e.witness = b.witness;
+      e.witness_value = b.witness_value;
+    }
     rep.min_lower_bound = std::min(rep.min_lower_bound, b.lower_bound);
     const std::string tri = "triangle " + std::to_string(t);
     if (b.nonpositive_weight) {
       reg.add("nonpositive_weight", tri + " has a weight <= 0", std::int64_t(t));
       ++rep.irregular;
     } else if (b.status == ElementStatus::certified_irregular) {
-      reg.add("irregular_element", tri + " is certified irregular (det J <= 0 at a point; lower bound " +
+      std::string where = "at a point";
+      if (b.has_witness)
+        where = "= " + short_rational(b.witness_value) + " at barycentric (" + short_rational(b.witness[0]) + ", " +
+                short_rational(b.witness[1]) + ", " + short_rational(b.witness[2]) + ")";
+      reg.add("irregular_element", tri + " is certified irregular (det J <= 0 " + where + "; lower bound " +
                                        std::to_string(b.lower_bound) + ")",
               std::int64_t(t));
       ++rep.irregular;
@@ -178,7 +201,41 @@ VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, con
     reg.add("empty_mesh", "the mesh has no triangles");
     rep.min_lower_bound = 0;
   }
-  rep.checks.push_back(std::move(reg));
+  return reg;
+}
+
+void add_quality(const Mesh<Rational>& mesh, const VerifyOptions& opt, VerifyReport& rep) {
+  if (!opt.quality) return;
+  rep.quality_computed = true;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    rep.elements[t].quality = element_quality(mesh, t, rep.elements[t].status, opt.jacobian);
+    if (!rep.elements[t].quality.regular_in_double) ++rep.degenerate_in_double;
+  }
+}
+
+}  // namespace
+
+VerifyReport verify_regularity(const Mesh<Rational>& mesh, const VerifyOptions& opt, const std::string& reason) {
+  const auto start = std::chrono::steady_clock::now();
+  VerifyReport rep;
+  rep.checks.push_back(check_regularity(mesh, opt, rep));
+  rep.checks.push_back(check_continuity(mesh));
+  for (const char* name : {"conformance", "partition"}) {
+    CheckResult c;
+    c.name = name;
+    c.status = CheckStatus::not_applicable;
+    c.note = reason;
+    rep.checks.push_back(std::move(c));
+  }
+  add_quality(mesh, opt, rep);
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return rep;
+}
+
+VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, const VerifyOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  VerifyReport rep;
+  rep.checks.push_back(check_regularity(mesh, opt, rep));
   rep.conformance = opt.conformance;
   rep.checks.push_back(check_conformance(mesh, curves, opt.conformance, &rep.conforms_exactly));
   rep.checks.push_back(check_continuity(mesh));
@@ -189,13 +246,7 @@ VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, con
                                 " domain mode " + to_string(want) + " but the mesh is in mode " + to_string(mesh.domain) +
                                 (opt.domain == DomainMode::auto_detect ? " (verify with the --domain the mesh was made with)" : ""));
   rep.checks.push_back(std::move(part));
-  if (opt.quality) {
-    rep.quality_computed = true;
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      rep.elements[t].quality = element_quality(mesh, t, rep.elements[t].status, opt.jacobian);
-      if (!rep.elements[t].quality.regular_in_double) ++rep.degenerate_in_double;
-    }
-  }
+  add_quality(mesh, opt, rep);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rep;
 }

@@ -3,6 +3,7 @@
 // certified its property; "undecided" anywhere means not certified.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct ElementReport {
   std::size_t subdivisions = 0;
   bool exact = false;      ///< decided by exact arithmetic rather than the interval filter
   ElementQuality quality;  ///< only when VerifyOptions::quality
+  /// Irregular elements: a barycentric point where det J <= 0 and its exact
+  /// value (ElementBound::witness).
+  bool has_witness = false;
+  std::array<Rational, 3> witness;
+  Rational witness_value;
 };
 
 struct VerifyReport {
@@ -61,5 +67,11 @@ struct VerifyReport {
 };
 
 VerifyReport verify_mesh(const Mesh<Rational>& mesh, const CurveSet& curves, const VerifyOptions& opt = {});
+
+/// Only the checks that need no input curves: regularity (per element) and
+/// continuity (shared edges), plus the quality figures. For meshes from other
+/// tools (bguard verify MESH.msh): conformance and partition are not run, and
+/// the report lists them as not applicable with `reason`.
+VerifyReport verify_regularity(const Mesh<Rational>& mesh, const VerifyOptions& opt, const std::string& reason);
 
 }  // namespace bguard::verify
