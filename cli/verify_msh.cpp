@@ -99,7 +99,8 @@ int run_verify_msh(const std::string& path, const std::string& report_path, cons
   }
   std::fprintf(stderr,
                "bguard verify %s: gmsh MSH %s, %zu nodes, %zu triangles (%s; %zu line and %zu point elements "
-               "skipped)\n  regularity and continuity only: %s\n",
+               "skipped)\n  regularity and continuity only: %s\n"
+               "  (\"triangle k\" below is the k-th triangle of the file, 0-based; the lines above name element tags)\n",
                path.c_str(), in.version.c_str(), in.nodes, mesh.triangles.size(), order_list.c_str(), in.skipped_lines,
                in.skipped_points, kNoCurves.c_str());
   std::fprintf(stderr, "%s", rep.summary().c_str());

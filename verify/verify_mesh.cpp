@@ -181,11 +181,11 @@ CheckResult check_regularity(const Mesh<Rational>& mesh, const VerifyOptions& op
       reg.add("nonpositive_weight", tri + " has a weight <= 0", std::int64_t(t));
       ++rep.irregular;
     } else if (b.status == ElementStatus::certified_irregular) {
-      std::string where = "at a point";
+      std::string where = "det J <= 0 at a point";
       if (b.has_witness)
-        where = "= " + short_rational(b.witness_value) + " at barycentric (" + short_rational(b.witness[0]) + ", " +
-                short_rational(b.witness[1]) + ", " + short_rational(b.witness[2]) + ")";
-      reg.add("irregular_element", tri + " is certified irregular (det J <= 0 " + where + "; lower bound " +
+        where = "det J = " + short_rational(b.witness_value) + " <= 0 at barycentric (" + short_rational(b.witness[0]) +
+                ", " + short_rational(b.witness[1]) + ", " + short_rational(b.witness[2]) + ")";
+      reg.add("irregular_element", tri + " is certified irregular (" + where + "; lower bound " +
                                        std::to_string(b.lower_bound) + ")",
               std::int64_t(t));
       ++rep.irregular;
