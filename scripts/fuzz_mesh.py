@@ -1310,7 +1310,7 @@ def fam_invalid(rng):
     v = rng.choice(["crossing", "tangent-touch", "t-junction", "overlap-crops", "duplicate", "self-loop",
                     "zero-angle", "p0-eq-p1", "all-coincident", "cusp", "nan-literal", "inf-literal",
                     "overflow-literal", "nan-string", "coord-1e200", "coord-1e-200", "coord-1e101", "tiny-pq",
-                    "nonunit-weights", "bad-weights", "bad-paras", "single-pole", "open-closed",
+                    "bad-weights", "bad-paras", "single-pole", "open-closed",
                     "feature-outside", "loop-zero-angle"])
     fmt = rng.choice(["authors", "bguard"])
     nd = rng.randint(0, 3)
@@ -1428,7 +1428,7 @@ def fam_invalid(rng):
         A = local_monotone(rng, rng.randint(1, 5))
         A[-1] = (F(1, 10 ** rng.choice([101, 150, 300])), F(1))
         bad = [{"poles": A, "id": "tinypq"}]
-    elif v == "nonunit-weights":
+    elif v == "nonunit-weights":  # not drawn: positive non-unit weights are valid rational curves (RBG) since rbg exists
         A = local_monotone(rng, rng.randint(2, 6))
         w = [1] * len(A)
         w[rng.randrange(1, len(A) - 1)] = rng.choice([2, 0.5, "3/2"])
