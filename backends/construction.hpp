@@ -40,6 +40,9 @@ struct ConstructionContext {
   /// doubles failed Theorem 1's premise and were rebuilt exactly (then
   /// rounded); null: not counted.
   std::size_t* appendix_exact_placements = nullptr;
+  /// Where App. A placements are counted whose net the det J bound did not
+  /// certify regular (Sec. 3.3's is used instead); null: not counted.
+  std::size_t* appendix_uncertified_placements = nullptr;
   /// Where make_guarded() says what it measured when it fails (null: not said).
   std::string* failure = nullptr;
 };

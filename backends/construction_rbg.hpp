@@ -47,6 +47,7 @@
 #include "backends/exact_backend.hpp"
 #include "backends/exact_combination.hpp"
 #include "backends/exact_intervals.hpp"
+#include "backends/float_fallback.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/rbg_appendix_placement.hpp"
 
@@ -722,18 +723,34 @@ struct RbgConstruction {
         const V& n = f.axis.n;
         Placement pl{row->tip, std::move(row->q), row->d};
         const bool lower = !sec33 || B::compare(dot(n, pl.tip), dot(n, sec33->tip)) < 0;
-        if (lower && std::is_same_v<B, ExactBackend>) return pl;
+        // App. A's net must also be certified regular by the det J bound
+        // (shared with the verifier, BG App. A.1): on rational A, 7 of 765
+        // rbg-conepair nets that meet Theorem 1's premise as checked here
+        // (Lemma 4 sectors, Lemmas 5-6 simple net) were certified irregular
+        // by the verifier (det J < 0 near a corner of the curve edge), so the
+        // premise alone is not trusted for App. A; Sec. 3.3's is then used.
+        auto certified = [&](const Placement& x) {
+          // Up to degree 24 (the float fallback's limit: the bound's cost
+          // grows steeply, ~30 s per element at degree 160); above, the
+          // premise alone, as for rbg.
+          if (f.p.size() > 25 || net_regular(f, x)) return true;
+          if (ctx.appendix_uncertified_placements) ++*ctx.appendix_uncertified_placements;
+          return false;
+        };
+        if (lower && std::is_same_v<B, ExactBackend> && certified(pl)) return pl;
         // A rounding backend keeps App. A's doubles only if their net meets
         // the premise of Theorem 1 (q_i can lie within rounding of a narrow
         // trimmed segment's ends); else the exact placement rounded once
         // (every q_i inside by a margin of order delta), counted; else
         // Sec. 3.3's, which is admissible too.
-        if (lower && net_meets_premise(f, pl)) return pl;
-        if (lower) {
+        if (lower && !std::is_same_v<B, ExactBackend> && net_meets_premise(f, pl) && certified(pl)) return pl;
+        if (lower && !std::is_same_v<B, ExactBackend>) {
           if (ctx.appendix_exact_placements) ++*ctx.appendix_exact_placements;
           if (auto ex = rbg::place_appendix_exactly<B>(f, delta, vis)) {
             Placement pe{ex->tip, std::move(ex->q), ex->d};
-            if ((!sec33 || B::compare(dot(n, pe.tip), dot(n, sec33->tip)) < 0) && net_meets_premise(f, pe)) return pe;
+            if ((!sec33 || B::compare(dot(n, pe.tip), dot(n, sec33->tip)) < 0) && net_meets_premise(f, pe) &&
+                certified(pe))
+              return pe;
           }
         }
       }
@@ -1022,6 +1039,17 @@ struct RbgConstruction {
     weights.assign(triangle_point_count(n), FT(1));
     for (int j = 0; j <= n; ++j) weights[bernstein_index(n, n - j, j)] = f.w[std::size_t(j)];
     return true;
+  }
+
+  /// The net of a placement certified regular by the det J bound (+1 of
+  /// float_fallback::det_certificate(): certified, not merely undecided).
+  static bool net_regular(const rbg::SideFrame<B>& f, const Placement& pl) {
+    const int n = int(f.p.size()) - 1;
+    std::vector<V> net(triangle_point_count(n));
+    std::vector<FT> w;
+    if (!build_net(f, pl, net.data(), w)) return false;
+    std::string where;
+    return float_fallback::det_certificate(net.data(), w.data(), n, where) == 1;
   }
 
   static bool net_meets_premise(const rbg::SideFrame<B>& f, const Placement& pl) {

@@ -18,6 +18,10 @@ std::string point_string(const Vec2<double>& p) {
   return "(" + double_to_string(p.x) + ", " + double_to_string(p.y) + ")";
 }
 
+namespace {
+int det_certificate_of(Mesh<Rational>& m, std::string& where);
+}
+
 int det_certificate(const Vec2<double>* net, const double* weights, int n, std::string& where) {
   Mesh<Rational> m;
   m.degree = n;
@@ -27,6 +31,21 @@ int det_certificate(const Vec2<double>* net, const double* weights, int n, std::
   for (std::size_t k = 0; k < per; ++k) m.control_points.push_back(convert<Rational>(net[k]));
   if (weights)
     for (std::size_t k = 0; k < per; ++k) m.weights.push_back(rational_from_double(weights[k]));
+  return det_certificate_of(m, where);
+}
+
+int det_certificate(const Vec2<Rational>* net, const Rational* weights, int n, std::string& where) {
+  Mesh<Rational> m;
+  m.degree = n;
+  const std::size_t per = triangle_point_count(n);
+  m.triangles.push_back({0, 1, 2});
+  m.control_points.assign(net, net + per);
+  if (weights) m.weights.assign(weights, weights + per);
+  return det_certificate_of(m, where);
+}
+
+namespace {
+int det_certificate_of(Mesh<Rational>& m, std::string& where) {
   verify::JacobianBoundOptions opt;
   opt.max_subdivisions = 256;  // bounded time per element; undecided is then said as such
   const verify::ElementBound b = verify::jacobian_bound(m, 0, opt);
@@ -46,5 +65,6 @@ int det_certificate(const Vec2<double>* net, const double* weights, int n, std::
           double_to_string(b.lower_bound) + ")";
   return 0;
 }
+}  // namespace
 
 }  // namespace bguard::float_fallback

@@ -67,6 +67,8 @@ std::string point_string(const Vec2<double>& p);
 /// polynomial net: +1 certified regular, -1 certified irregular (a corner
 /// coefficient <= 0), 0 undecided. `where` receives what was measured.
 int det_certificate(const Vec2<double>* net, const double* weights, int n, std::string& where);
+/// The same for an exact net.
+int det_certificate(const Vec2<Rational>* net, const Rational* weights, int n, std::string& where);
 
 }  // namespace float_fallback
 }  // namespace bguard

@@ -247,6 +247,7 @@ class Mesher {
     if constexpr (C::id == ConstructionId::rbg_conepair || C::id == ConstructionId::rbg_visibility)
     {
       ctx_.sec33_placements = &stage_->count("sec33_placements");
+      ctx_.appendix_uncertified_placements = &stage_->count("appendix_uncertified_placements");
       if constexpr (!std::is_same_v<B, ExactBackend>)
         ctx_.appendix_exact_placements = &stage_->count("appendix_exact_placements");
     }
@@ -386,6 +387,7 @@ class Mesher {
   bool step4() {
     ctx_.sec33_placements = nullptr;  // step 4 rebuilds the placements step 1-2 counted
     ctx_.appendix_exact_placements = nullptr;
+    ctx_.appendix_uncertified_placements = nullptr;
     const int n = degree_;
     const std::size_t m = triangle_point_count(n);
     curved_nets_.resize(guards_.size() * m);
