@@ -123,19 +123,16 @@ std::vector<Rational> poly_coefficients(const Tables& T, const Vec2<Rational>* p
   return c;
 }
 
-/// Interval enclosures of the polynomial coefficients. Returns false when an
-/// input does not fit the filter (non-finite), in which case the caller uses
-/// exact arithmetic. Precondition: rounding mode upward (Protect_FPU_rounding).
-bool poly_coefficients_filtered(const Tables& T, const Vec2<Rational>* p, std::vector<I>& c) {
+/// Interval enclosures of the polynomial coefficients from enclosures of the
+/// control points (px, py). Returns false when an input does not fit the
+/// filter (non-finite), in which case the caller uses exact arithmetic.
+/// Precondition: rounding mode upward (Protect_FPU_rounding).
+bool poly_coefficients_filtered(const Tables& T, const I* px, const I* py, std::vector<I>& c) {
   if (!T.weights_exact_double) return false;
   const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
-  thread_local std::vector<I> px, py, dux, duy, dvx, dvy;
-  px.resize(Nn); py.resize(Nn);
-  for (std::size_t q = 0; q < Nn; ++q) {
-    px[q] = enclose(p[q].x);
-    py[q] = enclose(p[q].y);
+  for (std::size_t q = 0; q < Nn; ++q)
     if (!CGAL::is_finite(px[q]) || !CGAL::is_finite(py[q])) return false;
-  }
+  thread_local std::vector<I> dux, duy, dvx, dvy;
   dux.resize(N1); duy.resize(N1); dvx.resize(N1); dvy.resize(N1);
   for (std::size_t a = 0; a < N1; ++a) {
     dux[a] = px[T.up[a][1]] - px[T.up[a][0]];
@@ -151,6 +148,18 @@ bool poly_coefficients_filtered(const Tables& T, const Vec2<Rational>* p, std::v
     }
   for (std::size_t g = 0; g < c.size(); ++g) c[g] *= T.scale_m_i[g];
   return true;
+}
+
+/// The same from the exact control points (each enclosed first).
+bool poly_coefficients_filtered(const Tables& T, const Vec2<Rational>* p, std::vector<I>& c) {
+  const std::size_t Nn = T.sn.idx.size();
+  thread_local std::vector<I> px, py;
+  px.resize(Nn); py.resize(Nn);
+  for (std::size_t q = 0; q < Nn; ++q) {
+    px[q] = enclose(p[q].x);
+    py[q] = enclose(p[q].y);
+  }
+  return poly_coefficients_filtered(T, px.data(), py.data(), c);
 }
 
 /// Second filter stage, for elements too small or too thin for doubles (e.g.
@@ -371,19 +380,19 @@ struct FilterOutcome {
 /// (CGAL::Interval_nt, upward rounding set by the caller) from enclosures of
 /// the exact inputs; the translation is done in intervals too, so [x_q] - [x_0]
 /// encloses x_q - x_0 and [w_q] ([x_q] - [x_0]) encloses w_q (x_q - x_0).
-FilterOutcome rational_coefficients_filtered(const Tables& T, const RationalTables& R, const Vec2<Rational>* p,
-                                             const Rational* w) {
+FilterOutcome rational_coefficients_filtered(const Tables& T, const RationalTables& R, const I* px, const I* py,
+                                             const I* pw) {
   FilterOutcome out;
   if (!R.fits) return out;
   const std::size_t Nn = T.sn.idx.size(), N1 = T.s1.idx.size();
   thread_local std::vector<std::array<I, 3>> h;
   thread_local std::vector<I> c;
   h.resize(Nn);
-  const I x0 = enclose(p[0].x), y0 = enclose(p[0].y);
+  const I x0 = px[0], y0 = py[0];
   for (std::size_t q = 0; q < Nn; ++q) {
-    const I wq = enclose(w[q]);
+    const I wq = pw[q];
     h[q] = q == 0 ? std::array<I, 3>{I(0), I(0), wq}  // x_0 - x_0 = 0 exactly
-                  : std::array<I, 3>{wq * (enclose(p[q].x) - x0), wq * (enclose(p[q].y) - y0), wq};
+                  : std::array<I, 3>{wq * (px[q] - x0), wq * (py[q] - y0), wq};
     for (const I& v : h[q])
       if (!CGAL::is_finite(v)) return out;
   }
@@ -416,6 +425,20 @@ FilterOutcome rational_coefficients_filtered(const Tables& T, const RationalTabl
   for (const std::size_t g : {T.sr.at(m, 0), T.sr.at(0, m), T.sr.at(0, 0)})
     if (c[g].sup() < 0) return {-1, lb};
   return out;
+}
+
+/// The same from the exact net (each number enclosed first).
+FilterOutcome rational_coefficients_filtered(const Tables& T, const RationalTables& R, const Vec2<Rational>* p,
+                                             const Rational* w) {
+  const std::size_t Nn = T.sn.idx.size();
+  thread_local std::vector<I> px, py, pw;
+  px.resize(Nn); py.resize(Nn); pw.resize(Nn);
+  for (std::size_t q = 0; q < Nn; ++q) {
+    px[q] = enclose(p[q].x);
+    py[q] = enclose(p[q].y);
+    pw[q] = enclose(w[q]);
+  }
+  return rational_coefficients_filtered(T, R, px.data(), py.data(), pw.data());
 }
 
 /// floor(v 2^s) (s may be negative).
@@ -692,25 +715,73 @@ ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const 
   return r;
 }
 
+std::vector<Rational> det_coefficients(int n, const Vec2<Rational>* p, const Rational* w) {
+  const Tables& T = tables(n);
+  if (!w) return poly_coefficients(T, p);
+  return rational_coefficients(T, p, w);
+}
+
 std::vector<Rational> det_coefficients(const Mesh<Rational>& mesh, std::size_t t) {
-  const Tables& T = tables(mesh.degree);
   const std::size_t per = mesh.points_per_triangle();
-  const Vec2<Rational>* p = mesh.control_points.data() + t * per;
-  if (mesh.weights.empty()) return poly_coefficients(T, p);
-  return rational_coefficients(T, p, mesh.weights.data() + t * per);
+  return det_coefficients(mesh.degree, mesh.control_points.data() + t * per,
+                          mesh.weights.empty() ? nullptr : mesh.weights.data() + t * per);
+}
+
+int jacobian_filter(int n, const Enclosure* x, const Enclosure* y, const Enclosure* w, double* lower_bound) {
+  const Tables& T = tables(n);
+  const std::size_t Nn = T.sn.idx.size();
+  thread_local std::vector<I> px, py, pw;
+  px.resize(Nn); py.resize(Nn);
+  for (std::size_t q = 0; q < Nn; ++q) {
+    if (!(x[q].lo <= x[q].hi) || !(y[q].lo <= y[q].hi)) return 0;  // NaN or an empty enclosure
+    px[q] = I(x[q].lo, x[q].hi);
+    py[q] = I(y[q].lo, y[q].hi);
+  }
+  CGAL::Protect_FPU_rounding<true> guard;
+  if (w) {
+    pw.resize(Nn);
+    for (std::size_t q = 0; q < Nn; ++q) {
+      if (!(w[q].lo <= w[q].hi) || !(w[q].lo > 0)) return 0;  // the exact path decides non-positive weights
+      pw[q] = I(w[q].lo, w[q].hi);
+    }
+    const FilterOutcome f = rational_coefficients_filtered(T, rational_tables(n), px.data(), py.data(), pw.data());
+    if (f.sign != 0 && lower_bound) *lower_bound = f.lb;
+    return f.sign;
+  }
+  thread_local std::vector<I> c;
+  if (!poly_coefficients_filtered(T, px.data(), py.data(), c)) return 0;
+  double lb = std::numeric_limits<double>::infinity();
+  for (const I& v : c) {
+    if (!(v.inf() > 0)) {
+      // A corner coefficient is the value of det J at that corner.
+      const int m = T.sm.d;
+      for (const std::size_t g : {T.sm.at(m, 0), T.sm.at(0, m), T.sm.at(0, 0)})
+        if (c[g].sup() < 0) return -1;
+      return 0;
+    }
+    lb = std::min(lb, v.inf());
+  }
+  if (lower_bound) *lower_bound = lb;
+  return +1;
 }
 
 ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const JacobianBoundOptions& opt,
                             JacobianStats* stats) {
-  const int n = mesh.degree;
-  const bool rational = !mesh.weights.empty();
   const std::size_t per = mesh.points_per_triangle();
+  return jacobian_bound(mesh.degree, mesh.control_points.data() + t * per,
+                        mesh.weights.empty() ? nullptr : mesh.weights.data() + t * per, opt, stats);
+}
+
+ElementBound jacobian_bound(int n, const Vec2<Rational>* p, const Rational* weights, const JacobianBoundOptions& opt,
+                            JacobianStats* stats) {
+  const bool rational = weights != nullptr;
+  const std::size_t per = triangle_point_count(n);
   if (rational) {
     // RBG 2022, Def. 2 and Sec. 4: the homogeneous construction needs positive
     // weights (W > 0 on the triangle, so sign det J = sign E). A weight <= 0 is
     // rejected outright: the map may have a pole or change orientation.
     for (std::size_t q = 0; q < per; ++q)
-      if (sgn(mesh.weights[t * per + q]) <= 0) {
+      if (sgn(weights[q]) <= 0) {
         ElementBound r;
         r.status = ElementStatus::certified_irregular;
         r.nonpositive_weight = true;
@@ -720,14 +791,13 @@ ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const Jac
       }
   }
   const Tables& T = tables(n);
-  const Vec2<Rational>* p = mesh.control_points.data() + t * per;
   if (opt.use_filter && rational) {
     // Rational: double intervals, then integers at 128 and 512 bits relative
     // to the element (no gcd), then the exact coefficients. A filter stage
     // decides "regular" (every coefficient certainly > 0) or "irregular" (a
     // corner coefficient certainly < 0: det J < 0 at that corner).
     const RationalTables& R = rational_tables(n);
-    const Rational* w = mesh.weights.data() + t * per;
+    const Rational* w = weights;
     if (stats) ++stats->filter_calls;
     FilterOutcome f;
     {
@@ -793,7 +863,7 @@ ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const Jac
   }
   if (stats) ++stats->exact_fallbacks;
   std::size_t subs = 0;
-  ElementBound r = bound_from_coefficients(det_coefficients(mesh, t), det_degree(n, rational), opt, &subs);
+  ElementBound r = bound_from_coefficients(det_coefficients(n, p, weights), det_degree(n, rational), opt, &subs);
   if (stats) stats->subdivisions += subs;
   return r;
 }

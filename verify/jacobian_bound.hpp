@@ -115,6 +115,31 @@ ElementBound bound_from_coefficients(std::vector<Rational> coeffs, int m, const 
 ElementBound jacobian_bound(const Mesh<Rational>& mesh, std::size_t t, const JacobianBoundOptions& opt = {},
                             JacobianStats* stats = nullptr);
 
+// --- the same certificate on one control net (shared library bguard_jacobian) ---
+// The mesh optimiser (optimize/) certifies every element it accepts with these
+// entry points: the verifier's bound code, not its verdict (issue 12).
+
+/// One element's net of degree n: (n+1)(n+2)/2 control points in the layout of
+/// core/mesh.hpp and, for a rational element, as many weights (nullptr:
+/// polynomial). The certificate of jacobian_bound(mesh, t) for that net.
+ElementBound jacobian_bound(int n, const Vec2<Rational>* p, const Rational* w, const JacobianBoundOptions& opt = {},
+                            JacobianStats* stats = nullptr);
+std::vector<Rational> det_coefficients(int n, const Vec2<Rational>* p, const Rational* w);
+
+/// A closed interval [lo, hi] of doubles that contains an exact number.
+struct Enclosure {
+  double lo = 0, hi = 0;
+};
+
+/// The first (double interval) stage alone, on enclosures of the control
+/// points (and weights; nullptr for a polynomial element): +1 every Bernstein
+/// coefficient of det J (rational: of W^3 det J) is certainly > 0, so the
+/// element is certified regular (*lower_bound: a rigorous lower bound of det J);
+/// -1 a corner coefficient is certainly < 0 (certified irregular); 0 undecided
+/// (the caller then runs jacobian_bound on the exact net). A point interval
+/// [d, d] encloses the double d itself, so a net of doubles needs no rational.
+int jacobian_filter(int n, const Enclosure* x, const Enclosure* y, const Enclosure* w, double* lower_bound = nullptr);
+
 /// Exact value of a Bernstein polynomial of degree m at barycentric (la, lb, lc).
 Rational evaluate_bernstein(const std::vector<Rational>& coeffs, int m, const Rational& la, const Rational& lb,
                             const Rational& lc);
