@@ -27,6 +27,7 @@ const char* step_name(Step s) {
     case Step::triangulate: return "step3_triangulate";
     case Step::curved_elements: return "step4_curved_elements";
     case Step::straight_elements: return "step5_straight_elements";
+    case Step::optimize: return "step6_optimize";
   }
   return "?";
 }

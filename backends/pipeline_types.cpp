@@ -22,6 +22,7 @@ std::string stage_name(std::string_view key) {
   if (key == "step3") return step_name(Step::triangulate);
   if (key == "step4") return step_name(Step::curved_elements);
   if (key == "step5") return step_name(Step::straight_elements);
+  if (key == "optimize") return step_name(Step::optimize);
   return std::string(key);
 }
 

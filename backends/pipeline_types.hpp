@@ -35,7 +35,8 @@ struct PipelineOptions {
 
 /// Which step failed. 0 means the input (format or Sec. 3.1 assumptions).
 enum class Step : int { input = 0, bisect_until_guardable = 1, resolve_envelope_conflicts = 2,
-                        triangulate = 3, curved_elements = 4, straight_elements = 5 };
+                        triangulate = 3, curved_elements = 4, straight_elements = 5,
+                        optimize = 6 };  ///< the optional stage after (5), optimize/pipeline_stage.hpp
 const char* step_name(Step s);
 
 /// One named stage of the pipeline (libigl/PMP style: a pipeline is a list

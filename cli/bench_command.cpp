@@ -25,6 +25,7 @@
 #include "harness/merge.hpp"
 #include "harness/results.hpp"
 #include "harness/worker.hpp"
+#include "optimize/pipeline_stage.hpp"
 
 namespace bguard::cli {
 
@@ -34,7 +35,7 @@ const char* kUsage =
     "usage: bguard bench run --datasets DIR... --out RESULTS_DIR [--constructions auto[,...]]\n"
     "                        [--backends exact,float] [--o-points midpoint[,...]] [--mu 1e-2[,...]]\n"
     "                        [--jobs N] [--timeout SECONDS] [--memory 4G] [--shard K/N]\n"
-    "                        [--save-meshes K] [--no-progress]\n"
+    "                        [--save-meshes K] [--no-progress] [--optimize SPEC]\n"
     "       bguard bench merge --out RESULTS_DIR PART_DIR...\n"
     "Every (instance, variant) runs in its own worker process and is verified exactly; the\n"
     "variants are constructions x backends x o-points x mu (bg takes the midpoint o only).\n"
@@ -43,7 +44,9 @@ const char* kUsage =
     "rbg-visibility. O-points (RBG Fig. 7): midpoint, p0, below-w, below-half-w.\n"
     "Defaults: constructions auto; backends exact,float; o-points midpoint; mu 1e-2; jobs 1;\n"
     "timeout 600 s; memory 4G per worker; save-meshes 1 (meshes of the first K instances per\n"
-    "dataset, for the report's pictures).\n";
+    "dataset, for the report's pictures). --optimize SPEC: the optimisation stage after step (5)\n"
+    "in every run (SPEC: default, or target=L,iterations=K,keep-straight; docs/cli.md); use\n"
+    "another RESULTS_DIR than for runs without it (the run keys do not include it).\n";
 
 
 int usage_error(const std::string& why) {
@@ -117,6 +120,10 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
     } else if (a == "--save-meshes") {
       if (!value(v)) return usage_error("--save-meshes needs a count");
       opt.save_meshes = std::atoi(v.c_str());
+    } else if (a == "--optimize") {
+      if (!value(opt.optimize)) return usage_error("--optimize needs a spec (default, or target=L,iterations=K,keep-straight)");
+      bguard::opt::OptimizeOptions oo;
+      if (const std::string why = bguard::opt::parse_stage_spec(opt.optimize, oo); !why.empty()) return usage_error(why);
     } else if (a == "--no-progress") {
       opt.progress = false;
     } else if (a == "-h" || a == "--help") {
@@ -191,6 +198,7 @@ int worker_cmd(int argc, char** argv) {
       have_mu = true;
     }
     else if (a == "--mesh-out") req.mesh_out = v;
+    else if (a == "--optimize") req.optimize = v;
     else return usage_error("worker: unknown argument '" + a + "'");
   }
   if (req.file.empty() || !have_backend || !have_mu || req.variant.backend.empty() || req.variant.mu.empty())

@@ -12,5 +12,6 @@ int run_export(int argc, char** argv);  ///< bguard export MESH.json --to msh|vt
 int run_import(int argc, char** argv);  ///< bguard import svg|font ... -o CURVES.json
 int run_history(int argc, char** argv);    ///< bguard history add RESULTS_DIR... --db HISTORY.sqlite
 int run_dashboard(int argc, char** argv);  ///< bguard dashboard --db HISTORY.sqlite --out SITE ...
+int run_optimize(int argc, char** argv);   ///< bguard optimize MESH.json --curves INPUT.json -o OUT.json ...
 
 }  // namespace bguard::cli

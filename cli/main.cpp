@@ -16,6 +16,7 @@ void usage(std::FILE* out) {
                "  mesh    INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]\n"
                "          [--domain auto|closed|bbox] [--stats STATS.json]\n"
                "  verify  MESH.json --curves INPUT.json [--report REPORT.json]\n"
+               "  optimize MESH.json --curves INPUT.json -o OUT.json [--keep-straight] [--stats S.json]\n"
                "  gen     DATASET --count K --seed S --out DIR ...   (bguard gen --list)\n"
                "  bench   run|merge ...\n"
                "  report  RESULTS_DIR... --out REPORT_DIR\n"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (cmd == "import") return bguard::cli::run_import(argc - 1, argv + 1);
     if (cmd == "history") return bguard::cli::run_history(argc - 1, argv + 1);
     if (cmd == "dashboard") return bguard::cli::run_dashboard(argc - 1, argv + 1);
+    if (cmd == "optimize") return bguard::cli::run_optimize(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bguard %s: internal error: %s\n", cmd.c_str(), e.what());
     return bguard::kExitInternal;

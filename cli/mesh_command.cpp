@@ -16,6 +16,7 @@
 #include "core/curve_io.hpp"
 #include "core/mesh_io.hpp"
 #include "harness/driver.hpp"
+#include "optimize/pipeline_stage.hpp"
 
 namespace bguard::cli {
 
@@ -28,7 +29,9 @@ int usage_error(const std::string& why) {
                "                  [--construction auto|bg|rbg|rbg-conepair|rbg-visibility]\n"
                "                  [--o-point midpoint|p0|below-w|below-half-w]\n"
                "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n"
-               "                  [--self-check auto|always|never] [--max-memory SIZE]\n"
+               "                  [--self-check auto|always|never] [--max-memory SIZE] [--optimize SPEC]\n"
+               "  --optimize: the optimisation stage after step (5) (bguard optimize; SPEC: default,\n"
+               "                or target=L,iterations=K,keep-straight)\n"
                "  --max-memory: resident-memory budget, e.g. 4G or 512M (default: 3/4 of the\n"
                "                machine's memory); exceeding it fails the running step (exit 4)\n"
                "  --construction: auto (default) is bg for polynomial input and rbg when any\n"
@@ -85,7 +88,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
 
 int run_mesh(int argc, char** argv) {
   std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory;
-  std::string construction = "auto", o_point = "midpoint";
+  std::string construction = "auto", o_point = "midpoint", optimize;
   bool check = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -98,6 +101,7 @@ int run_mesh(int argc, char** argv) {
     else if (a == "--domain") { if (!value(domain)) return usage_error("--domain needs auto|closed|bbox"); }
     else if (a == "--stats") { if (!value(stats)) return usage_error("--stats needs a path"); }
     else if (a == "--no-input-check") check = false;
+    else if (a == "--optimize") { if (!value(optimize)) return usage_error("--optimize needs a spec (default, or target=L,iterations=K,keep-straight)"); }
     else if (a == "--max-memory") { if (!value(max_memory)) return usage_error("--max-memory needs a size (e.g. 4G)"); }
     else if (a == "--self-check") { if (!value(self_check)) return usage_error("--self-check needs auto|always|never"); }
     else if (a == "-h" || a == "--help") return usage_error("help"), kExitOk;
@@ -132,6 +136,9 @@ int run_mesh(int argc, char** argv) {
   opt.construction = *cons;
   opt.o_point = *op;
   const Variant variant{*cons, backend, mu_text, *op};
+  bguard::opt::OptimizeOptions optimize_opt;
+  if (!optimize.empty())
+    if (const std::string why = bguard::opt::parse_stage_spec(optimize, optimize_opt); !why.empty()) return usage_error(why);
 
   const auto t0 = std::chrono::steady_clock::now();
   CurveSet set;
@@ -155,7 +162,9 @@ int run_mesh(int argc, char** argv) {
   const double ms_read = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   int code = kExitInternal;
   with_backend(backend, [&](auto b) {
-    code = finish(run_pipeline<decltype(b)>(set, opt), input, out, stats, variant, ms_read);
+    auto res = run_pipeline<decltype(b)>(set, opt);
+    if (!optimize.empty()) bguard::opt::run_optimize_stage(res, set, optimize_opt);
+    code = finish(res, input, out, stats, variant, ms_read);
   });
   return code;
 }

@@ -4,7 +4,7 @@
 # and appends one JSON line per run to RESULTS_DIR/runs.jsonl (harness/README.md).
 add_library(bguard_harness STATIC
   instances.cpp tasks.cpp results.cpp context.cpp worker.cpp driver.cpp merge.cpp)
-target_link_libraries(bguard_harness PUBLIC bguard_core bguard_backends bguard_verify)
+target_link_libraries(bguard_harness PUBLIC bguard_core bguard_backends bguard_verify bguard_optimize_stage)
 string(TOLOWER "${CMAKE_BUILD_TYPE}" BGUARD_BUILD_TYPE_LOWER)
 target_compile_definitions(bguard_harness PRIVATE
   BGUARD_GIT_COMMIT="${BGUARD_GIT_COMMIT}"

@@ -77,6 +77,7 @@ pid_t spawn(const DriverOptions& opt, Running& r) {
                                 "--backend", r.task.variant.backend,
                                 "--o-point", to_string(r.task.variant.o_point), "--mu", r.task.variant.mu};
   if (!r.mesh_path.empty()) { args.push_back("--mesh-out"); args.push_back(r.mesh_path); }
+  if (!opt.optimize.empty()) { args.push_back("--optimize"); args.push_back(opt.optimize); }
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -26,6 +26,7 @@ struct DriverOptions {
   int save_meshes = 1;                 ///< keep the meshes of the first K instances of each dataset
   bool progress = true;                ///< progress lines on stderr
   std::string exe;                     ///< the bguard binary that runs `bench worker`
+  std::string optimize;                ///< --optimize SPEC: the stage after step (5) in every run (empty: none)
 };
 
 /// Parses "4G", "512M", "100K", "123B" (powers of 1024) or a plain number of

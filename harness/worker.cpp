@@ -20,6 +20,7 @@
 #include "core/file_io.hpp"
 #include "core/mesh_io.hpp"
 #include "harness/tasks.hpp"
+#include "optimize/pipeline_stage.hpp"
 #include "verify/conformance.hpp"
 #include "verify/verify_mesh.hpp"
 
@@ -269,7 +270,17 @@ nlohmann::ordered_json run_one(const WorkerRequest& req) {
   opt.construction = req.variant.construction;
   opt.o_point = req.variant.o_point;
   try {
-    with_backend(req.variant.backend, [&](auto b) { fill(row, req, set, run_pipeline<decltype(b)>(set, opt), ms_read, t_start); });
+    bguard::opt::OptimizeOptions oo;
+    if (!req.optimize.empty()) {
+      if (const std::string why = bguard::opt::parse_stage_spec(req.optimize, oo); !why.empty())
+        return failure_row(req.dataset, req.instance, req.file, req.variant, "usage", why);
+      row["optimize"] = req.optimize;
+    }
+    with_backend(req.variant.backend, [&](auto b) {
+      auto res = run_pipeline<decltype(b)>(set, opt);
+      if (!req.optimize.empty()) bguard::opt::run_optimize_stage(res, set, oo);
+      fill(row, req, set, res, ms_read, t_start);
+    });
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {

@@ -21,6 +21,7 @@ struct WorkerRequest {
   std::string dataset, instance, file;
   Variant variant;  ///< construction, backend, o-point and mu of the run
   std::string mesh_out;  ///< if set and meshing succeeds: write the mesh here and per-element quality to mesh_out + ".quality.json"
+  std::string optimize;  ///< if set: the optimisation stage after step (5) with this spec (optimize/pipeline_stage.hpp)
 };
 
 /// Exit code of a worker that ran out of memory (std::bad_alloc under the

@@ -1,0 +1,77 @@
+#include "optimize/certify.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "optimize/enclosure_net.hpp"
+#include "verify/jacobian_bound.hpp"
+
+namespace bguard::opt {
+
+namespace {
+
+/// Enclosure of an exact number: the double itself when it is one (every
+/// moved variable, every number of a float mesh), else one ulp around it.
+verify::Enclosure enclosure(const Rational& q) {
+  double d;
+  if (exact_double(q, &d)) return {d, d};
+  const double t = q.get_d();  // truncated toward zero
+  if (!std::isfinite(t)) return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  const double away = std::nextafter(t, sgn(q) > 0 ? std::numeric_limits<double>::infinity()
+                                                   : -std::numeric_limits<double>::infinity());
+  return sgn(q) > 0 ? verify::Enclosure{t, away} : verify::Enclosure{away, t};
+}
+
+}  // namespace
+
+bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockValues& values, CertifyStats& stats,
+                     double* lower_bound, const EnclosureCache* cache) {
+  ++stats.calls;
+  if (cache) {
+    thread_local std::vector<verify::Enclosure> cx, cy, cw;
+    if (!cache->net(t, values, cx, cy, cw)) ++stats.enclosure_undecided;
+    else {
+      double lb = 0;
+      const int s = verify::jacobian_filter(m.degree(), cx.data(), cy.data(), m.rational() ? cw.data() : nullptr, &lb);
+      if (s <= 0) ++stats.interval_filter_undecided;
+      if (s > 0) {
+        ++stats.filter_decided;
+        if (lower_bound) *lower_bound = lb;
+        return true;
+      }
+    }
+  }
+  thread_local std::vector<Vec2<Rational>> p;
+  thread_local std::vector<Rational> w;
+  if (!m.exact_net(t, values, p, w)) {
+    ++stats.refused;
+    return false;
+  }
+  const int n = m.degree();
+  const bool rational = m.rational();
+  thread_local std::vector<verify::Enclosure> ex, ey, ew;
+  ex.resize(p.size()), ey.resize(p.size()), ew.resize(rational ? p.size() : 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ex[i] = enclosure(p[i].x);
+    ey[i] = enclosure(p[i].y);
+    if (rational) ew[i] = enclosure(w[i]);
+  }
+  double lb = 0;
+  const int s = verify::jacobian_filter(n, ex.data(), ey.data(), rational ? ew.data() : nullptr, &lb);
+  if (s != 0) {
+    ++stats.filter_decided;
+    if (s < 0) ++stats.refused;
+    else if (lower_bound) *lower_bound = lb;
+    return s > 0;
+  }
+  verify::JacobianBoundOptions opt;
+  opt.max_subdivisions = kCertifySubdivisions;
+  const verify::ElementBound b = verify::jacobian_bound(n, p.data(), rational ? w.data() : nullptr, opt);
+  ++stats.exact_decided;
+  const bool ok = b.status == verify::ElementStatus::certified_regular;
+  if (!ok) ++stats.refused;
+  else if (lower_bound) *lower_bound = b.lower_bound;
+  return ok;
+}
+
+}  // namespace bguard::opt

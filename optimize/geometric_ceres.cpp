@@ -1,0 +1,166 @@
+#include "optimize/geometric_ceres.hpp"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "optimize/element_energy.hpp"
+#include "optimize/enclosure_net.hpp"
+#include "optimize/quadrature.hpp"
+
+namespace bguard::opt {
+
+namespace {
+
+/// Total weight of the lattice samples per element (the quadrature's is 1):
+/// 0.1 gave the best sampled quality on C instances (10 and 100 curves; 0.03,
+/// 0.3 and 1 were worse in min scaled Jacobian or max E_conf).
+constexpr double kLatticeWeight = 0.1;
+
+using Clock = std::chrono::steady_clock;
+
+class Progress : public ceres::IterationCallback {
+ public:
+  Progress(GeometricStats& s, bool print) : s_(s), print_(print) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    // A candidate with an element that could not be certified regular failed
+    // its cost evaluation (Ceres: an unsuccessful step); told apart from a
+    // step without decrease by the certificate's refusal count.
+    bool irregular = false;
+    if (it.iteration > 0) {
+      irregular = !it.step_is_successful && s_.certify.refused > refused_;
+      if (it.step_is_successful) ++s_.accepted_steps;
+      else if (irregular) ++s_.rejected_irregular;
+      else ++s_.rejected_other;
+    }
+    refused_ = s_.certify.refused;
+    if (print_)
+      std::fprintf(stderr, "  optimize: iteration %d: objective %.6g, %s, %.0f ms\n", it.iteration, 2 * it.cost,
+                   it.iteration == 0 ? "start" : it.step_is_successful ? "accepted" : irregular ? "refused (irregular)" : "refused",
+                   it.cumulative_time_in_seconds * 1e3);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  GeometricStats& s_;
+  bool print_;
+  std::size_t refused_ = 0;
+};
+
+}  // namespace
+
+EnergyFigures energy_figures(const MeshModel& model) {
+  const BasisTable B = basis_table(model.degree(), energy_rule(model.degree(), kLatticeWeight));
+  EnergyFigures f;
+  const auto values = model.current();
+  double sum_mean = 0;
+  for (std::size_t t = 0; t < model.triangles(); ++t) {
+    ElementEnergy E(model, B, t);
+    E.certify = false;
+    std::vector<const double*> params;
+    for (int b : E.blocks) params.push_back(values[std::size_t(b)]);
+    std::vector<double> x(B.per), y(B.per), w(model.rational() ? B.per : 0);
+    E.net(params.data(), x.data(), y.data(), w.data());
+    std::vector<double> res(ElementEnergy::residual_count(B));
+    if (E(params.data(), res.data()))
+      for (const double r : res) f.objective += r * r - kResidualFloor;
+    else
+      f.objective = std::numeric_limits<double>::infinity();
+    double mean = 0, mx = 0;
+    for (std::size_t k = 0; k < B.rule.size(); ++k) {
+      double e;
+      if (!energy_at(B, k, x.data(), y.data(), model.rational() ? w.data() : nullptr, &e))
+        e = std::numeric_limits<double>::infinity();
+      mean += B.rule[k].weight * e;
+      mx = std::max(mx, e);
+    }
+    sum_mean += mean;
+    f.max = std::max(f.max, mx);
+    ++f.elements;
+  }
+  f.mean = f.elements ? sum_mean / double(f.elements) : 0;
+  return f;
+}
+
+GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions& opt) {
+  GeometricStats st;
+  const auto t0 = Clock::now();
+  st.objective_before = energy_figures(model).objective;
+  const BasisTable B = basis_table(model.degree(), energy_rule(model.degree(), kLatticeWeight));
+  MeshModel::BlockValues scratch = model.current();
+  const EnclosureCache cache(model);
+  std::vector<std::vector<double>> start;
+  for (const auto& b : model.blocks()) start.push_back(b.value);
+
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  for (auto& b : model.blocks()) problem.AddParameterBlock(b.value.data(), int(b.value.size()));
+  std::size_t residual_blocks = 0;
+  for (std::size_t t = 0; t < model.triangles(); ++t) {
+    auto* E = new ElementEnergy(model, B, t);
+    if (E->blocks.empty()) {  // nothing of this element can move
+      delete E;
+      continue;
+    }
+    E->stats = &st.certify;
+    E->scratch = &scratch;
+    E->cache = &cache;
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<ElementEnergy, 4>(E);
+    std::vector<double*> ptrs;
+    for (int b : E->blocks) {
+      cost->AddParameterBlock(int(model.blocks()[std::size_t(b)].value.size()));
+      ptrs.push_back(model.blocks()[std::size_t(b)].value.data());
+    }
+    cost->SetNumResiduals(int(ElementEnergy::residual_count(B)));
+    problem.AddResidualBlock(cost, nullptr, ptrs);
+    ++residual_blocks;
+  }
+  if (residual_blocks == 0 || model.blocks().empty()) {
+    st.termination = "nothing to optimise (no free variable)";
+    st.objective_after = st.objective_before;
+    st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    return st;
+  }
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = opt.iterations;
+  so.function_tolerance = opt.function_tolerance;
+  // A refused (irregular) candidate shrinks the radius (Ceres halves it, then
+  // faster on consecutive refusals); the step length tolerance must not end
+  // the solve there, only the objective's relative decrease or the budget.
+  so.parameter_tolerance = 1e-15;
+  so.gradient_tolerance = 1e-14;
+  so.min_trust_region_radius = 1e-60;
+  so.num_threads = 1;  // single-threaded (issue 12's benchmark)
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  Progress progress(st, opt.progress);
+  so.callbacks.push_back(&progress);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  st.iterations = int(summary.iterations.size()) - 1;
+  st.termination = summary.message;
+  if (opt.progress) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
+
+  // Ceres leaves the last accepted state in the blocks; it was certified when
+  // it was a candidate. Certify it once more as a whole before it is used.
+  const auto values = model.current();
+  for (std::size_t t = 0; t < model.triangles(); ++t)
+    if (!certify_element(model, t, values, st.certify)) {
+      st.reverted = true;
+      break;
+    }
+  if (st.reverted)
+    for (std::size_t b = 0; b < start.size(); ++b) model.blocks()[b].value = start[b];
+  st.objective_after = energy_figures(model).objective;
+  st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return st;
+}
+
+}  // namespace bguard::opt

@@ -1,0 +1,10 @@
+add_executable(test_optimize test_optimize.cpp)
+target_link_libraries(test_optimize PRIVATE bguard_optimize bguard_backends bguard_verify bguard_datasets
+  GTest::gtest_main)
+target_compile_definitions(test_optimize PRIVATE BGUARD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_optimize DISCOVERY_TIMEOUT 60)
+add_executable(test_cli_optimize test_cli_optimize.cpp)
+target_link_libraries(test_cli_optimize PRIVATE bguard_core bguard_datasets GTest::gtest_main)
+target_compile_definitions(test_cli_optimize PRIVATE BGUARD_BINARY="$<TARGET_FILE:bguard>")
+add_dependencies(test_cli_optimize bguard)
+gtest_discover_tests(test_cli_optimize DISCOVERY_TIMEOUT 60)
