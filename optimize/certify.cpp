@@ -44,7 +44,7 @@ bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockVa
   thread_local std::vector<Vec2<Rational>> p;
   thread_local std::vector<Rational> w;
   if (!m.exact_net(t, values, p, w)) {
-    ++stats.refused;
+    ++stats.refused, stats.refused_triangles.push_back(t);
     return false;
   }
   const int n = m.degree();
@@ -60,7 +60,7 @@ bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockVa
   const int s = verify::jacobian_filter(n, ex.data(), ey.data(), rational ? ew.data() : nullptr, &lb);
   if (s != 0) {
     ++stats.filter_decided;
-    if (s < 0) ++stats.refused;
+    if (s < 0) ++stats.refused, stats.refused_triangles.push_back(t);
     else if (lower_bound) *lower_bound = lb;
     return s > 0;
   }
@@ -69,7 +69,7 @@ bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockVa
   const verify::ElementBound b = verify::jacobian_bound(n, p.data(), rational ? w.data() : nullptr, opt);
   ++stats.exact_decided;
   const bool ok = b.status == verify::ElementStatus::certified_regular;
-  if (!ok) ++stats.refused;
+  if (!ok) ++stats.refused, stats.refused_triangles.push_back(t);
   else if (lower_bound) *lower_bound = b.lower_bound;
   return ok;
 }

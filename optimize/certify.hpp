@@ -21,6 +21,7 @@ struct CertifyStats {
   std::size_t exact_decided = 0;  ///< by the verifier's fixed-point / exact stages
   std::size_t refused = 0;        ///< not certified regular (irregular, undecided, or an edge running backwards)
   std::size_t enclosure_undecided = 0, interval_filter_undecided = 0;  ///< fast path fell back to the exact net
+  std::vector<std::size_t> refused_triangles;  ///< every refusal's triangle, in order
 };
 
 /// Subdivisions the exact stage may spend per element before "undecided"

@@ -139,7 +139,7 @@ struct ElementEnergy {
       if (!energy_at(*basis, k, x.data(), y.data(), model->rational() ? w.data() : static_cast<const T*>(nullptr), &e,
                      &det[k])) {
         if constexpr (std::is_same_v<T, double>)
-          if (stats) ++stats->refused, ++stats->calls;  // det J <= 0 at a sample point: not regular
+          if (stats) ++stats->refused, ++stats->calls, stats->refused_triangles.push_back(t);  // det J <= 0 at a sample point
         return false;
       }
       T v = e - 2.0;

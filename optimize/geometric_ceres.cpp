@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 
 #include "optimize/element_energy.hpp"
 #include "optimize/enclosure_net.hpp"
@@ -142,11 +143,41 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   so.minimizer_progress_to_stdout = false;
   Progress progress(st, opt.progress);
   so.callbacks.push_back(&progress);
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  st.iterations = int(summary.iterations.size()) - 1;
-  st.termination = summary.message;
-  if (opt.progress) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
+  // Rounds: a global step is limited by the element closest to folding (the
+  // trust region shrinks for everyone when one element refuses). After a
+  // round, the variables of elements refused at least twice in it are held
+  // fixed (ceres SetParameterBlockConstant) and the rest is solved again, at
+  // most 3 rounds within the iteration budget. Measured on C, 100 curves,
+  // exact: one element refused 30 of 41 steps and the objective stalled.
+  std::vector<bool> frozen(model.blocks().size(), false);
+  int budget = opt.iterations;
+  for (int round = 0; round < 3 && budget > 0; ++round) {
+    so.max_num_iterations = budget;
+    const std::size_t refusals_before = st.certify.refused_triangles.size();
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    const int its = std::max(0, int(summary.iterations.size()) - 1);
+    st.iterations += its;
+    budget -= std::max(its, 1);
+    st.termination = summary.message;
+    ++st.rounds;
+    if (opt.progress) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
+    std::map<std::size_t, int> times;
+    for (std::size_t i = refusals_before; i < st.certify.refused_triangles.size(); ++i)
+      ++times[st.certify.refused_triangles[i]];
+    bool more = false;
+    for (const auto& [t, k] : times) {
+      if (k < 2) continue;
+      ++st.frozen_elements;
+      for (const int b : model.triangle_blocks(t))
+        if (!frozen[std::size_t(b)]) {
+          frozen[std::size_t(b)] = true;
+          problem.SetParameterBlockConstant(model.blocks()[std::size_t(b)].value.data());
+          more = true;
+        }
+    }
+    if (!more) break;
+  }
 
   // Ceres leaves the last accepted state in the blocks; it was certified when
   // it was a candidate. Certify it once more as a whole before it is used.

@@ -25,6 +25,8 @@ struct GeometricOptions {
 
 struct GeometricStats {
   int iterations = 0;
+  int rounds = 0;                 ///< solves (elements refused twice in a round are held fixed in the next)
+  std::size_t frozen_elements = 0;
   int accepted_steps = 0;
   int rejected_irregular = 0;   ///< steps refused because an element could not be certified regular
   int rejected_other = 0;       ///< steps refused for no decrease

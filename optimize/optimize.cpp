@@ -168,6 +168,8 @@ std::string optimize_stats_json(const OptimizeResult& r, const OptimizeOptions& 
                     {"scalars", s.variables}};
   const GeometricStats& g = s.geometric;
   j["geometric"] = {{"iterations", g.iterations},
+                    {"rounds", g.rounds},
+                    {"frozen_elements", g.frozen_elements},
                     {"steps_accepted", g.accepted_steps},
                     {"steps_refused_irregular", g.rejected_irregular},
                     {"steps_refused_no_decrease", g.rejected_other},
