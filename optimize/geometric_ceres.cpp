@@ -20,6 +20,12 @@ namespace {
 /// 0.1 gave the best sampled quality on C instances (10 and 100 curves; 0.03,
 /// 0.3 and 1 were worse in min scaled Jacobian or max E_conf).
 constexpr double kLatticeWeight = 0.1;
+constexpr int kMaxRounds = 20;
+/// Refusals of one element in a round (after the first accepted step) that
+/// end the round and hold it fixed. Measured (C10, C8, C100; both backends):
+/// 2 held elements too early on small meshes (max E_conf 28 -> 120 on C10),
+/// 5 hardly helped C100 exact (objective 64,735 vs 57,256 with 3).
+constexpr int kFreezeAfter = 3;
 
 using Clock = std::chrono::steady_clock;
 
@@ -38,6 +44,20 @@ class Progress : public ceres::IterationCallback {
       else ++s_.rejected_other;
     }
     refused_ = s_.certify.refused;
+    radius = it.trust_region_radius;
+    // An element refused twice in this solve: end it here (the state is the
+    // last accepted one) so that the next round holds that element fixed.
+    // Refusals while the radius is still adapting from its start (before the
+    // first accepted step) do not count.
+    if (it.step_is_successful && round_start_pending) round_start = s_.certify.refused_triangles.size(), round_start_pending = false;
+    if (irregular && !round_start_pending) {
+      std::map<std::size_t, int> times;
+      for (std::size_t i = round_start; i < s_.certify.refused_triangles.size(); ++i)
+        if (++times[s_.certify.refused_triangles[i]] >= kFreezeAfter) {
+          stopped_for_freeze = true;
+          return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+        }
+    }
     if (print_)
       std::fprintf(stderr, "  optimize: iteration %d: objective %.6g, %s, %.0f ms\n", it.iteration, 2 * it.cost,
                    it.iteration == 0 ? "start" : it.step_is_successful ? "accepted" : irregular ? "refused (irregular)" : "refused",
@@ -49,6 +69,12 @@ class Progress : public ceres::IterationCallback {
   GeometricStats& s_;
   bool print_;
   std::size_t refused_ = 0;
+
+ public:
+  std::size_t round_start = 0;
+  bool round_start_pending = true;  ///< no step accepted yet (in the whole solve)
+  bool stopped_for_freeze = false;
+  double radius = 1e4;  ///< the trust region radius at the last iteration (carried into the next round)
 };
 
 }  // namespace
@@ -144,16 +170,29 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   Progress progress(st, opt.progress);
   so.callbacks.push_back(&progress);
   // Rounds: a global step is limited by the element closest to folding (the
-  // trust region shrinks for everyone when one element refuses). After a
-  // round, the variables of elements refused at least twice in it are held
-  // fixed (ceres SetParameterBlockConstant) and the rest is solved again, at
-  // most 3 rounds within the iteration budget. Measured on C, 100 curves,
-  // exact: one element refused 30 of 41 steps and the objective stalled.
+  // trust region shrinks for everyone when one element refuses). A solve
+  // ends as soon as an element is refused kFreezeAfter times (after the
+  // first accepted step); the variables of such elements are then held fixed
+  // (ceres SetParameterBlockConstant) and the rest is solved again, the
+  // trust region radius carried over. Measured on C, 100 curves, exact: one
+  // element refused 30 of 41 steps and the objective stalled at 79,205
+  // (57,256 with rounds).
   std::vector<bool> frozen(model.blocks().size(), false);
-  int budget = opt.iterations;
-  for (int round = 0; round < 3 && budget > 0; ++round) {
-    so.max_num_iterations = budget;
+  // The rounds with fixed elements may use 70 % of the budget; the rest is a
+  // last round with every variable free again (the fixed elements' neighbours
+  // have moved, so they may have room now).
+  int budget = opt.iterations, final_budget = opt.iterations - (7 * opt.iterations) / 10;
+  bool any_frozen = false;
+  for (int round = 0; round < kMaxRounds && budget > 0; ++round) {
+    const bool last = any_frozen && budget <= final_budget;
+    if (last)
+      for (std::size_t b = 0; b < frozen.size(); ++b)
+        if (frozen[b]) problem.SetParameterBlockVariable(model.blocks()[b].value.data()), frozen[b] = false;
+    so.max_num_iterations = last || !any_frozen ? budget : std::max(1, budget - final_budget);
     const std::size_t refusals_before = st.certify.refused_triangles.size();
+    if (!progress.round_start_pending) progress.round_start = refusals_before;
+    progress.stopped_for_freeze = false;
+    if (round > 0) so.initial_trust_region_radius = progress.radius;
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
     const int its = std::max(0, int(summary.iterations.size()) - 1);
@@ -163,11 +202,11 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
     ++st.rounds;
     if (opt.progress) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
     std::map<std::size_t, int> times;
-    for (std::size_t i = refusals_before; i < st.certify.refused_triangles.size(); ++i)
+    for (std::size_t i = std::max(refusals_before, progress.round_start); i < st.certify.refused_triangles.size(); ++i)
       ++times[st.certify.refused_triangles[i]];
     bool more = false;
     for (const auto& [t, k] : times) {
-      if (k < 2) continue;
+      if (k < kFreezeAfter) continue;
       ++st.frozen_elements;
       for (const int b : model.triangle_blocks(t))
         if (!frozen[std::size_t(b)]) {
@@ -176,7 +215,13 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
           more = true;
         }
     }
-    if (!more) break;
+    any_frozen |= more;
+    if (last || (!progress.stopped_for_freeze && !any_frozen)) break;
+    if (!more && !progress.stopped_for_freeze) {
+      // Converged with elements fixed: the last round frees them.
+      budget = std::min(budget, final_budget);
+      if (budget <= 0) break;
+    }
   }
 
   // Ceres leaves the last accepted state in the blocks; it was certified when

@@ -195,11 +195,11 @@ TYPED_TEST(OptimizeTyped, QualityFiguresOnFixture) {
   const bool exact = !is_float<TypeParam>();
   auto near = [](double got, double want) { EXPECT_NEAR(got, want, 1e-6 * std::fabs(want)); };
   near(b.sj_min, exact ? 3.17992001e-05 : 2.68319735e-05);
-  near(a.sj_min, exact ? 0.0138818576 : 0.0139520066);
+  near(a.sj_min, exact ? 0.0134750911 : 0.0139372566);
   near(b.econf_mean, exact ? 116.985885 : 110.429825);
-  near(a.econf_mean, exact ? 5.40470376 : 5.41250393);
+  near(a.econf_mean, exact ? 5.42603229 : 5.41397395);
   near(b.econf_max, exact ? 2175.80333 : 2606.43635);
-  near(a.econf_max, exact ? 28.3066993 : 28.4677214);
+  near(a.econf_max, exact ? 28.5013161 : 28.3719119);
 }
 
 /// A free interior vertex of triangle t's corner k, if any.
