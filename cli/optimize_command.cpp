@@ -32,7 +32,7 @@ int usage(const std::string& why) {
   std::fprintf(stderr,
                "usage: bguard optimize MESH.json --curves INPUT.json -o OUT.json\n"
                "       [--target-length L | --adaptive LMIN,LMAX] [--iterations K] [--keep-straight]\n"
-               "       [--stats STATS.json] [--progress]\n"
+               "       [--stats STATS.json] [--progress] [--solver ceres|newton]\n"
                "  geometric optimisation of E_conf (BG 2020 App. C.1) with Ceres; every accepted\n"
                "  state certified regular, curve edges exact restrictions of the input curves\n"
                "exit codes: 0 written, 2 usage, 3 invalid input (mesh not of the curves, not\n"
@@ -94,6 +94,9 @@ int run_optimize(int argc, char** argv) {
       o.iterations = int(k);
     } else if (a == "--keep-straight") {
       o.keep_straight = true;
+    } else if (a == "--solver") {
+      if (!value() || (v != "ceres" && v != "newton")) return usage("--solver needs ceres or newton");
+      o.newton = v == "newton";
     } else if (a == "--progress") {
       o.progress = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -139,7 +142,8 @@ int run_optimize(int argc, char** argv) {
     return r.outcome == opt::OptimizeResult::Outcome::invalid_input ? kExitInvalidInput : kExitStepFailed;
   }
   const nlohmann::json meta = {{"optimized_from", mesh_path}, {"input", curves_path},
-                               {"optimizer", "ceres-levenberg-marquardt"}, {"keep_straight", o.keep_straight}};
+                               {"optimizer", o.newton ? "newton-composite-majorization" : "ceres-levenberg-marquardt"},
+                               {"keep_straight", o.keep_straight}};
   try {
     if (doubles) write_mesh(out, opt::to_double_mesh(r.mesh), meta.dump());
     else write_mesh(out, r.mesh, meta.dump());

@@ -4,7 +4,7 @@
 # (bguard_jacobian), never by the verifier's verdict.
 find_package(Ceres REQUIRED)
 add_library(bguard_optimize STATIC quadrature.cpp conformal_energy.cpp curve_pieces.cpp mesh_model.cpp enclosure_net.cpp certify.cpp
-  geometric_ceres.cpp optimize.cpp)
+  geometric_ceres.cpp newton_majorization.cpp optimize.cpp)
 target_link_libraries(bguard_optimize PUBLIC bguard_core bguard_jacobian PRIVATE bguard_verify Ceres::ceres
   nlohmann_json::nlohmann_json)
 # The stage after step (5) for `bguard mesh --optimize` and the bench worker

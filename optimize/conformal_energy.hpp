@@ -44,11 +44,25 @@ T conformal_distortion(const T& xu, const T& xv, const T& yu, const T& yv, T* de
   return tr / (det * (2.0 / s3));  // det J_tau = det J_phi det J_psi, det J_psi = 2 / sqrt3
 }
 
+/// J_phi = [[xu, xv], [yu, yv]] at sample point k of a net (wt: weights or nullptr).
+template <class T>
+void jacobian_at(const BasisTable& B, std::size_t k, const T* x, const T* y, const T* wt, T& xu, T& xv, T& yu, T& yv);
+
 /// E_conf at quadrature point k of a net: x, y the control points, wt the
 /// weights (nullptr: polynomial). Returns false where det J_phi is not > 0
 /// there (the element is not regular at that point, or NaN).
 template <class T>
 bool energy_at(const BasisTable& B, std::size_t k, const T* x, const T* y, const T* wt, T* e, T* det_out = nullptr) {
+  T xu, xv, yu, yv;
+  jacobian_at(B, k, x, y, wt, xu, xv, yu, yv);
+  T det;
+  *e = conformal_distortion(xu, xv, yu, yv, &det);
+  if (det_out) *det_out = det;
+  return det > 0.0;
+}
+
+template <class T>
+void jacobian_at(const BasisTable& B, std::size_t k, const T* x, const T* y, const T* wt, T& xu_, T& xv_, T& yu_, T& yv_) {
   const double* b = &B.b[k * B.per];
   const double* bu = &B.bu[k * B.per];
   const double* bv = &B.bv[k * B.per];
@@ -75,10 +89,7 @@ bool energy_at(const BasisTable& B, std::size_t k, const T* x, const T* y, const
     yu = (Yu * W - Y * Wu) / w2;
     yv = (Yv * W - Y * Wv) / w2;
   }
-  T det;
-  *e = conformal_distortion(xu, xv, yu, yv, &det);
-  if (det_out) *det_out = det;
-  return det > 0.0;
+  xu_ = xu, xv_ = xv, yu_ = yu, yv_ = yv;
 }
 
 }  // namespace bguard::opt

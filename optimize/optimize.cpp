@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optimize/certify.hpp"
+#include "optimize/newton_majorization.hpp"
 #include "verify/quality.hpp"
 
 namespace bguard::opt {
@@ -111,7 +112,8 @@ OptimizeResult optimize_mesh(const Mesh<Rational>& mesh, const CurveSet& curves,
   go.iterations = opt.iterations;
   go.progress = opt.progress;
   t0 = Clock::now();
-  if (opt.iterations > 0) st.geometric = optimize_geometry_ceres(*model, go);
+  if (opt.iterations > 0)
+    st.geometric = opt.newton ? optimize_geometry_newton(*model, go) : optimize_geometry_ceres(*model, go);
   st.ms_geometric = ms_since(t0);
   if (st.geometric.reverted) {
     r.outcome = OptimizeResult::Outcome::failed;
@@ -160,7 +162,7 @@ std::string optimize_stats_json(const OptimizeResult& r, const OptimizeOptions& 
                                : nlohmann::ordered_json();
   o["iterations"] = opt.iterations;
   o["keep_straight"] = opt.keep_straight;
-  o["solver"] = "ceres-levenberg-marquardt";
+  o["solver"] = opt.newton ? "newton-composite-majorization" : "ceres-levenberg-marquardt";
   j["options"] = o;
   j["variables"] = {{"vertices_fixed", s.vertices_fixed}, {"vertices_free", s.vertices_free},
                     {"vertices_on_curve", s.vertices_on_curve}, {"vertices_on_side", s.vertices_on_side},

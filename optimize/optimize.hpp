@@ -9,9 +9,9 @@
 //   optimize/certify.hpp          regularity certificate (the verifier's det J bound)
 //   optimize/element_energy.hpp   per-element residuals, certified cost evaluation
 //   optimize/geometric_ceres.hpp  geometric optimisation (Ceres, Levenberg-Marquardt)
+//   optimize/newton_majorization.hpp  the paper's Newton with composite majorization (App. A)
 // Not built (docs/design.md): combinatorial optimisation (App. C.2: split,
-// collapse, flip on OpenMesh), gradation (App. C.3) and the paper's own
-// Newton solver with composite majorization (App. A). Sizing options are
+// collapse, flip on OpenMesh) and gradation (App. C.3). Sizing options are
 // validated and recorded; without C.2 they cannot act (E_conf is scale
 // invariant, so geometric optimisation has no length).
 #pragma once
@@ -31,6 +31,7 @@ struct OptimizeOptions {
   int iterations = 50;                                  ///< --iterations K
   bool keep_straight = false;                           ///< --keep-straight
   bool progress = false;                                ///< --progress
+  bool newton = false;                                  ///< --solver newton: BG App. A's Newton with composite majorization
 };
 
 /// The empty string if the options are valid, else the reason (a usage error).

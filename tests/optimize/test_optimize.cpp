@@ -121,6 +121,15 @@ TYPED_TEST(OptimizeTyped, LinearMeshIsCertified) {
   expect_certified_and_better<TypeParam>(generated("C", 6, 1));
 }
 
+// The paper's solver (App. A: Newton with composite majorization, certified
+// backtracking line search) on the same objective.
+TYPED_TEST(OptimizeTyped, NewtonSolverIsCertifiedAndBetter) {
+  opt::OptimizeOptions o;
+  o.newton = true;
+  expect_certified_and_better<TypeParam>(generated("C", 10), o);
+  expect_certified_and_better<TypeParam>(named("rbg-fig8"), o);
+}
+
 TYPED_TEST(OptimizeTyped, VerticesSlideAlongTheCurvesAndEdgesStayExact) {
   const CurveSet set = generated("C", 10);
   const Mesh<Rational> in = mesh_of<TypeParam>(set);
