@@ -32,6 +32,7 @@ add_subdirectory(verify)
 add_subdirectory(datasets_gen)
 add_subdirectory(harness)
 add_subdirectory(io)
+add_subdirectory(clean)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)

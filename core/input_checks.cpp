@@ -530,6 +530,26 @@ bool has_common_zero(const Hodograph& h0, std::optional<Q>* exact_t, double* app
   return true;
 }
 
+/// The exact restricted curve data of an input curve (as check_input_assumptions builds it).
+CurveData curve_data(const InputCurve& in) {
+  CurveData c;
+  c.rational = !in.is_polynomial();
+  const bool full = in.t_start == 0 && in.t_end == 1;
+  if (!c.rational) {
+    c.e = full ? Poly<Q>(in.poles) : restrict_to(Poly<Q>(in.poles), in.t_start, in.t_end);
+  } else {
+    Poly<Q> xy, w;
+    for (std::size_t k = 0; k < in.poles.size(); ++k) {
+      xy.push_back(in.weights[k] * in.poles[k]);
+      w.push_back({in.weights[k], Q(0)});
+    }
+    c.hxy = full ? xy : restrict_to(xy, in.t_start, in.t_end);
+    c.hw = full ? w : restrict_to(w, in.t_start, in.t_end);
+    c.e = euclid(c.hxy, c.hw);
+  }
+  return c;
+}
+
 /// Interval certificate: every bisected piece of N has its Bernstein
 /// coefficients in an open half-plane (so 0 is outside their hull). Returns
 /// yes / unknown (never no: that needs the exact decision).
@@ -1088,6 +1108,76 @@ InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOp
   res.violations = std::move(cx.out);
   res.stats = cx.st;
   return res;
+}
+
+std::vector<SingularParameter> singular_parameters(const InputCurve& in, int bits) {
+  const CurveData c = curve_data(in);
+  Hodograph h = hodograph(c);
+  if (h.px.empty() && h.py.empty()) {
+    std::vector<Q> bx, by;
+    for (const auto& b : h.bern) {
+      bx.push_back(b.x);
+      by.push_back(b.y);
+    }
+    h.px = bernstein_to_power(bx);
+    h.py = bernstein_to_power(by);
+  }
+  std::vector<SingularParameter> out;
+  const P1 g = gcd(h.px, h.py);
+  if (g.empty()) return {{Q(0), Q(1), false}};  // N vanishes identically: a constant curve
+  if (g.size() == 1) return out;
+  const P1 d = gcd(g, deriv(g));
+  P1 f;
+  divmod(g, d, &f);
+  trim(f);
+  const Q width = Q(mpz_class(1), mpz_class(1) << bits);
+  if (::sgn(eval(f, Q(0))) == 0) out.push_back({Q(0), Q(0), true});
+  // Isolate the roots in (0, 1] (Sturm counts roots in (lo, hi]).
+  std::vector<std::pair<Q, Q>> stack{{Q(0), Q(1)}};
+  std::vector<SingularParameter> inner;
+  while (!stack.empty()) {
+    auto [lo, hi] = stack.back();
+    stack.pop_back();
+    const int n = sturm_count(f, lo, hi);
+    if (n == 0) continue;
+    if (n > 1) {  // (lo, mid] and (mid, hi]: a root at hi stays the right end of its interval
+      const Q mid = (lo + hi) / 2;
+      stack.push_back({mid, hi});
+      stack.push_back({lo, mid});
+      continue;
+    }
+    if (::sgn(eval(f, hi)) == 0) {
+      inner.push_back({hi, hi, true});
+      continue;
+    }
+    // One root in (lo, hi), hi not a root: refine.
+    Q a = lo, b = hi;
+    bool exact = false;
+    while (b - a > width) {
+      const Q m = (a + b) / 2;
+      if (::sgn(eval(f, m)) == 0) {
+        a = b = m;
+        exact = true;
+        break;
+      }
+      if (sturm_count(f, a, m) > 0) b = m;
+      else a = m;
+    }
+    if (!exact) {
+      const Q r = simplest_between(a, b);  // a rational root is found exactly when it is the simplest there
+      if (::sgn(eval(f, r)) == 0) {
+        a = b = r;
+        exact = true;
+      }
+    }
+    inner.push_back({a, b, exact});
+  }
+  std::sort(inner.begin(), inner.end(), [](const SingularParameter& x, const SingularParameter& y) { return x.lo < y.lo; });
+  inner.erase(std::unique(inner.begin(), inner.end(),
+                          [](const SingularParameter& x, const SingularParameter& y) { return x.exact && y.exact && x.lo == y.lo; }),
+              inner.end());
+  out.insert(out.end(), inner.begin(), inner.end());
+  return out;
 }
 
 }  // namespace bguard

@@ -78,4 +78,21 @@ struct InputCheckResult {
 /// pieces); pairs of nearby pieces are refined by subdivision.
 InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOptions& opt = {});
 
+/// Where check (a) fails on one curve: a parameter (of the curve restricted
+/// to [t_start, t_end], reparametrised to [0, 1]) where c' = 0. `exact`: the
+/// root is the rational lo == hi; otherwise lo < root < hi, the only root of
+/// the square-free part of gcd(N_x, N_y) in [lo, hi] (N the derivative's
+/// numerator, as in check (a)), hi - lo <= 2^-bits.
+struct SingularParameter {
+  Rational lo, hi;
+  bool exact = false;
+};
+
+/// Every parameter where the restricted curve's derivative vanishes, in
+/// increasing order (the exact decision of check (a): gcd, square-free part,
+/// Sturm isolation). A constant curve (all poles equal) gives the single
+/// interval [0, 1] with exact = false. Used by the clean-up (clean/) to cut
+/// irregular curves at their irregular parameters.
+std::vector<SingularParameter> singular_parameters(const InputCurve& c, int bits = 64);
+
 }  // namespace bguard

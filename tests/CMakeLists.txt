@@ -1,4 +1,4 @@
 # Tests mirror the source tree: tests/core, tests/backends, tests/verify, ...
-foreach(dir core backends verify datasets_gen harness cli reports io scripts)
+foreach(dir core backends verify datasets_gen harness cli reports io scripts clean)
   add_subdirectory(${dir})
 endforeach()

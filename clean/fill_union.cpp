@@ -1,0 +1,164 @@
+#include "clean/fill_union.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "clean/curve_ops.hpp"
+#include "core/input_checks.hpp"
+#include "core/loop_area.hpp"
+
+namespace bguard::clean {
+
+namespace {
+
+Rational pow2(int k) { return Rational(mpz_class(1), mpz_class(1) << k); }
+
+HomogeneousCurve oriented(const Work& w, const OrientedPiece& op) {
+  const HomogeneousCurve h = restricted(w.pieces[op.piece].curve);
+  return op.reversed ? reversed(h) : h;
+}
+
+bool fills(FillRule r, int wn) { return r == FillRule::nonzero ? wn != 0 : (wn % 2 != 0); }
+
+struct Box {
+  Rational x0, y0, x1, y1;
+};
+Box box_of(const Poly<Rational>& p) {
+  Box b{p[0].x, p[0].y, p[0].x, p[0].y};
+  for (const auto& q : p) {
+    b.x0 = std::min(b.x0, q.x);
+    b.y0 = std::min(b.y0, q.y);
+    b.x1 = std::max(b.x1, q.x);
+    b.y1 = std::max(b.y1, q.y);
+  }
+  return b;
+}
+bool overlap(const Box& a, const Box& b) { return !(a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0); }
+
+/// Two points on either side of piece k, certified (header comment).
+bool side_points(const Work& w, const std::vector<std::size_t>& live, std::size_t k, Vec2<Rational>& qp,
+                 Vec2<Rational>& qm) {
+  const HomogeneousCurve h = restricted(w.pieces[k].curve);
+  auto [L, R] = bisect(h);
+  const Poly<Rational> pl = euclidean_points(L);
+  const Vec2<Rational> m = pl.back();
+  Vec2<Rational> tangent{Rational(0), Rational(0)};
+  for (std::size_t i = pl.size() - 1; i-- > 0 && sgn(tangent.x) == 0 && sgn(tangent.y) == 0;) tangent = m - pl[i];
+  if (sgn(tangent.x) == 0 && sgn(tangent.y) == 0) return false;
+  const Rational scale = box_size(h) / l1_norm(tangent);
+  const Vec2<Rational> n = perp(tangent) * scale;
+  std::vector<Box> boxes;
+  for (std::size_t j : live) boxes.push_back(box_of(euclidean_points(restricted(w.pieces[j].curve))));
+  for (int e = 3; e <= 40; ++e) {
+    qp = m + n * pow2(e);
+    qm = m - n * pow2(e);
+    CurveSet local;
+    local.source = w.set.source;
+    local.curves.push_back(make_curve(L, "half0", CurveRole::boundary));
+    local.curves.push_back(make_curve(R, "half1", CurveRole::boundary));
+    local.curves.push_back(make_line(m, qp, "side+", CurveRole::boundary));
+    local.curves.push_back(make_line(m, qm, "side-", CurveRole::boundary));
+    const Box sb = box_of({qp, qm});
+    for (std::size_t i = 0; i < live.size(); ++i)
+      if (live[i] != k && overlap(boxes[i], sb)) local.curves.push_back(w.pieces[live[i]].curve);
+    InputCheckOptions co;
+    co.max_violations = 100000;
+    const InputCheckResult chk = check_input_assumptions(local, co);
+    const bool clear = std::none_of(chk.violations.begin(), chk.violations.end(), [](const Violation& v) {
+      return v.curve_a <= 3 || (v.curve_b >= 0 && v.curve_b <= 3);
+    });
+    if (clear) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void union_filled_loops(Work& w) {
+  if (w.loops.empty()) return;
+  // Loops touched by a step that changes how contours meet (duplicates, crossings, zero angles).
+  std::set<long> touched_curves;
+  for (const Change& c : w.log)
+    if (c.step == "duplicate" || c.step == "intersection" || c.step == "zero_angle") {
+      touched_curves.insert(c.curve);
+      if (c.other >= 0) touched_curves.insert(c.other);
+    }
+  std::vector<std::vector<OrientedPiece>> chains;
+  std::vector<std::vector<HomogeneousCurve>> curves;
+  std::vector<std::size_t> to_classify;
+  std::set<std::size_t> seen;
+  for (const InputLoop& L : w.loops) {
+    std::vector<OrientedPiece> chain;
+    bool touched = false;
+    for (std::size_t c : L.curves) {
+      const auto e = w.expand(c);
+      chain.insert(chain.end(), e.begin(), e.end());
+      touched = touched || touched_curves.count(long(c));
+    }
+    std::vector<HomogeneousCurve> hs;
+    for (const auto& op : chain) hs.push_back(oriented(w, op));
+    chains.push_back(chain);
+    curves.push_back(std::move(hs));
+    if (touched)
+      for (const auto& op : chain)
+        if (seen.insert(op.piece).second) to_classify.push_back(op.piece);
+  }
+  if (to_classify.empty()) return;
+  const std::vector<std::size_t> live = w.live();
+  const std::size_t shapes = std::max<std::size_t>(1, w.shape_rules.size());
+  auto filled_by = [&](const Vec2<Rational>& q, std::vector<char>& out) -> bool {
+    std::vector<int> wn(shapes, 0);
+    for (std::size_t l = 0; l < w.loops.size(); ++l) {
+      if (curves[l].empty()) continue;
+      const std::optional<int> r = winding_number(q, curves[l]);
+      if (!r) return false;
+      wn[w.loops[l].shape] += *r;
+    }
+    out.assign(shapes, 0);
+    for (std::size_t s = 0; s < shapes; ++s)
+      out[s] = fills(s < w.shape_rules.size() ? w.shape_rules[s] : FillRule::nonzero, wn[s]);
+    return true;
+  };
+  for (std::size_t k : to_classify) {
+    Vec2<Rational> qp, qm;
+    std::vector<char> fp, fm;
+    if (!side_points(w, live, k, qp, qm) || !filled_by(qp, fp) || !filled_by(qm, fm)) {
+      w.note(w.change("union", "union_undecided", k,
+                      "the windings on its two sides could not be certified (no clear side points within 2^-40 of "
+                      "its size); role kept"));
+      continue;
+    }
+    const bool any_p = std::any_of(fp.begin(), fp.end(), [](char c) { return c; });
+    const bool any_m = std::any_of(fm.begin(), fm.end(), [](char c) { return c; });
+    Piece& p = w.pieces[k];
+    if (fp == fm) {
+      Change c = w.change("union", "union_dropped", k,
+                          any_p ? "both sides are filled by the same shapes (fill rule): inside the filled region, "
+                                  "not part of its boundary; dropped"
+                                : "neither side is filled (fill rule); dropped");
+      c.displacement = 0.0;
+      w.note(c);
+      w.replace(k, {});
+      continue;
+    }
+    const CurveRole role = any_p && any_m ? CurveRole::interface : CurveRole::boundary;
+    if (p.curve.role != role) {
+      w.note(w.change("union", "union_role", k,
+                      std::string("role ") + to_string(p.curve.role) + " -> " + to_string(role) +
+                          (role == CurveRole::boundary ? ": filled on exactly one side (fill rule)"
+                                                       : ": filled on both sides by different shapes")));
+      // A role change keeps the geometry: the piece stays, with its new role.
+      if (!p.changed) {
+        InputCurve c = p.curve;
+        c.role = role;
+        const std::size_t np = w.add(std::move(c), p.source);
+        w.pieces[np].curve.id = w.pieces[k].curve.id;
+        w.replace(k, {{np, false}});
+      } else {
+        p.curve.role = role;
+      }
+    }
+  }
+}
+
+}  // namespace bguard::clean

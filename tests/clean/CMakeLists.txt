@@ -1,0 +1,4 @@
+add_executable(test_clean test_clean.cpp)
+target_link_libraries(test_clean PRIVATE bguard_clean bguard_core GTest::gtest_main)
+gtest_discover_tests(test_clean DISCOVERY_TIMEOUT 60)
+target_compile_definitions(test_clean PRIVATE BGUARD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
