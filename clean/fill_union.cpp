@@ -106,7 +106,9 @@ void union_filled_loops(Work& w) {
   if (to_classify.empty()) return;
   const std::vector<std::size_t> live = w.live();
   const std::size_t shapes = std::max<std::size_t>(1, w.shape_rules.size());
-  auto filled_by = [&](const Vec2<Rational>& q, std::vector<char>& out) -> bool {
+  // The shape seen at q: the last one (painted on top, SVG document order)
+  // whose fill rule fills its winding there, -1 for none.
+  auto top_shape = [&](const Vec2<Rational>& q, long& top) -> bool {
     std::vector<int> wn(shapes, 0);
     for (std::size_t l = 0; l < w.loops.size(); ++l) {
       if (curves[l].empty()) continue;
@@ -114,27 +116,28 @@ void union_filled_loops(Work& w) {
       if (!r) return false;
       wn[w.loops[l].shape] += *r;
     }
-    out.assign(shapes, 0);
+    top = -1;
     for (std::size_t s = 0; s < shapes; ++s)
-      out[s] = fills(s < w.shape_rules.size() ? w.shape_rules[s] : FillRule::nonzero, wn[s]);
+      if (fills(s < w.shape_rules.size() ? w.shape_rules[s] : FillRule::nonzero, wn[s])) top = long(s);
     return true;
   };
   for (std::size_t k : to_classify) {
     Vec2<Rational> qp, qm;
-    std::vector<char> fp, fm;
-    if (!side_points(w, live, k, qp, qm) || !filled_by(qp, fp) || !filled_by(qm, fm)) {
+    long tp = -1, tm = -1;
+    if (!side_points(w, live, k, qp, qm) || !top_shape(qp, tp) || !top_shape(qm, tm)) {
       w.note(w.change("union", "union_undecided", k,
                       "the windings on its two sides could not be certified (no clear side points within 2^-40 of "
                       "its size); role kept"));
       continue;
     }
-    const bool any_p = std::any_of(fp.begin(), fp.end(), [](char c) { return c; });
-    const bool any_m = std::any_of(fm.begin(), fm.end(), [](char c) { return c; });
+    const bool any_p = tp >= 0, any_m = tm >= 0;
     Piece& p = w.pieces[k];
-    if (fp == fm) {
+    if (tp == tm) {
       Change c = w.change("union", "union_dropped", k,
-                          any_p ? "both sides are filled by the same shapes (fill rule): inside the filled region, "
-                                  "not part of its boundary; dropped"
+                          any_p ? (shapes == 1 ? "both sides are filled (fill rule): inside the filled region, not "
+                                                 "part of its boundary; dropped"
+                                               : "the same shape is seen on both sides (fill rules, later shapes "
+                                                 "painted on top): not a visible edge; dropped")
                                 : "neither side is filled (fill rule); dropped");
       c.displacement = 0.0;
       w.note(c);
@@ -146,7 +149,7 @@ void union_filled_loops(Work& w) {
       w.note(w.change("union", "union_role", k,
                       std::string("role ") + to_string(p.curve.role) + " -> " + to_string(role) +
                           (role == CurveRole::boundary ? ": filled on exactly one side (fill rule)"
-                                                       : ": filled on both sides by different shapes")));
+                                                       : ": filled on both sides, different shapes seen on the two")));
       // A role change keeps the geometry: the piece stays, with its new role.
       if (!p.changed) {
         InputCurve c = p.curve;
