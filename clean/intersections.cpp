@@ -155,7 +155,12 @@ std::vector<Crossing> find_crossings(const HomogeneousCurve& a, const Homogeneou
       raw.push_back({p.t0 + std::clamp(lam, 0.0, 1.0) * (p.t1 - p.t0), q.t0 + std::clamp(mu, 0.0, 1.0) * (q.t1 - q.t0)});
       continue;
     }
-    const bool split_p = !fp && (fq || p.extent() >= q.extent());
+    // The larger one, flat or not: a long flat piece (a line) must shrink
+    // too, or its box never prunes the other's halves.
+    bool split_p;
+    if (!fp && !fq) split_p = p.extent() >= q.extent();
+    else if (!fp) split_p = !(q.extent() > 2 * p.extent());  // q flat
+    else split_p = p.extent() > 2 * q.extent();              // p flat, q not
     if (split_p) {
       auto [l, r] = p.halves();
       stack.push_back({std::move(r), q});

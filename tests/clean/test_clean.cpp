@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "clean/clean.hpp"
 #include "clean/curve_ops.hpp"
+#include "clean/intersections.hpp"
 #include "core/curve_io.hpp"
 #include "core/input_checks.hpp"
 #include "core/loop_area.hpp"
@@ -319,4 +321,14 @@ TEST(CleanUnion, TwoOverlappingCirclesAsRationalArcs) {
     ends.insert(c.poles.back());
   }
   EXPECT_EQ(ends, (std::set<Vec2<Q>>{P(3, 4), P(3, -4), P(0, 5), P(-5, 0), P(0, -5), P(6, 5), P(11, 0), P(6, -5)}));
+}
+
+TEST(CleanIntersections, LongLineAcrossASmallArcFoundInBothOrders) {
+  // DejaVu Sans uni06AB: the line's box holds the whole arc, so the search
+  // must shrink the line too (it found nothing before: budget exhausted).
+  const HomogeneousCurve line = restricted(curve({P(1833, 1370), P(1238, 1120)}));
+  const HomogeneousCurve arc = restricted(curve({P(1569, 1339), P(1661, 1339), P(1725, 1276)}));
+  EXPECT_EQ(find_crossings(line, arc, 1500 * std::ldexp(1.0, -40), 200000).size(), 1u);
+  EXPECT_EQ(find_crossings(arc, line, 1500 * std::ldexp(1.0, -40), 200000).size(), 1u);
+  EXPECT_EQ(find_crossings(arc, line, 1500 * std::ldexp(1.0, -40), 1000).size(), 1u) << "in a few pair tests";
 }
