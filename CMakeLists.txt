@@ -33,6 +33,7 @@ add_subdirectory(optimize)
 add_subdirectory(datasets_gen)
 add_subdirectory(harness)
 add_subdirectory(io)
+add_subdirectory(clean)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)
