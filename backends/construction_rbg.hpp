@@ -719,38 +719,41 @@ struct RbgConstruction {
       // for the exact backend, the winning placement): the exact placement's
       // numbers, or doubles within their intervals (lazy_numbers.hpp).
       auto row = rbg::place_appendix_filtered<B>(f, delta, vis);
-      if (row) {
-        const V& n = f.axis.n;
-        Placement pl{row->tip, std::move(row->q), row->d};
-        const bool lower = !sec33 || B::compare(dot(n, pl.tip), dot(n, sec33->tip)) < 0;
-        // App. A's net must also be certified regular by the det J bound
-        // (shared with the verifier, BG App. A.1): on rational A, 7 of 765
-        // rbg-conepair nets that meet Theorem 1's premise as checked here
-        // (Lemma 4 sectors, Lemmas 5-6 simple net) were certified irregular
-        // by the verifier (det J < 0 near a corner of the curve edge), so the
-        // premise alone is not trusted for App. A; Sec. 3.3's is then used.
-        auto certified = [&](const Placement& x) {
-          // Up to degree 24 (the float fallback's limit: the bound's cost
-          // grows steeply, ~30 s per element at degree 160); above, the
-          // premise alone, as for rbg.
-          if (f.p.size() > 25 || net_regular(f, x)) return true;
-          if (ctx.appendix_uncertified_placements) ++*ctx.appendix_uncertified_placements;
+      const V& n = f.axis.n;
+      auto lower = [&](const V& tip) { return !sec33 || B::compare(dot(n, tip), dot(n, sec33->tip)) < 0; };
+      // A rounding backend keeps App. A's doubles only if their net meets
+      // the premise of Theorem 1 (q_i can lie within rounding of a narrow
+      // trimmed segment's ends). Both backends keep an App. A net only if
+      // the det J bound (shared with the verifier, BG App. A.1) certifies it
+      // regular, up to the degree the bound is affordable at: on rational A,
+      // 7 of 765 rbg-conepair nets that met the premise as checked here
+      // (Lemma 4 sectors, Lemmas 5-6 simple net) were certified irregular by
+      // the verifier (det J < 0 near a corner of the curve edge; docs/design.md).
+      auto acceptable = [&](const Placement& x) {
+        const int deg = int(f.p.size()) - 1;
+        std::vector<V> net(triangle_point_count(deg));
+        std::vector<FT> w;
+        if (!build_net(f, x, net.data(), w)) return false;
+        if (!std::is_same_v<B, ExactBackend> && !rbg::satisfies_rbg_premise<B>(net.data(), w.data(), deg, f.o))
           return false;
-        };
-        if (lower && std::is_same_v<B, ExactBackend> && certified(pl)) return pl;
-        // A rounding backend keeps App. A's doubles only if their net meets
-        // the premise of Theorem 1 (q_i can lie within rounding of a narrow
-        // trimmed segment's ends); else the exact placement rounded once
-        // (every q_i inside by a margin of order delta), counted; else
-        // Sec. 3.3's, which is admissible too.
-        if (lower && !std::is_same_v<B, ExactBackend> && net_meets_premise(f, pl) && certified(pl)) return pl;
-        if (lower && !std::is_same_v<B, ExactBackend>) {
+        std::string where;
+        if (deg > float_fallback::kMaxCertifiedDegree ||
+            float_fallback::det_certificate(net.data(), w.data(), deg, where) == 1)
+          return true;
+        if (ctx.appendix_uncertified_placements) ++*ctx.appendix_uncertified_placements;
+        return false;
+      };
+      if (row && lower(row->tip)) {
+        Placement pl{row->tip, std::move(row->q), row->d};
+        if (acceptable(pl)) return pl;
+        // Rounding backends: else the exact placement rounded once (every
+        // q_i inside by a margin of order delta), counted; else Sec. 3.3's,
+        // which is admissible too.
+        if constexpr (!std::is_same_v<B, ExactBackend>) {
           if (ctx.appendix_exact_placements) ++*ctx.appendix_exact_placements;
           if (auto ex = rbg::place_appendix_exactly<B>(f, delta, vis)) {
             Placement pe{ex->tip, std::move(ex->q), ex->d};
-            if ((!sec33 || B::compare(dot(n, pe.tip), dot(n, sec33->tip)) < 0) && net_meets_premise(f, pe) &&
-                certified(pe))
-              return pe;
+            if (lower(pe.tip) && acceptable(pe)) return pe;
           }
         }
       }
@@ -1039,24 +1042,6 @@ struct RbgConstruction {
     weights.assign(triangle_point_count(n), FT(1));
     for (int j = 0; j <= n; ++j) weights[bernstein_index(n, n - j, j)] = f.w[std::size_t(j)];
     return true;
-  }
-
-  /// The net of a placement certified regular by the det J bound (+1 of
-  /// float_fallback::det_certificate(): certified, not merely undecided).
-  static bool net_regular(const rbg::SideFrame<B>& f, const Placement& pl) {
-    const int n = int(f.p.size()) - 1;
-    std::vector<V> net(triangle_point_count(n));
-    std::vector<FT> w;
-    if (!build_net(f, pl, net.data(), w)) return false;
-    std::string where;
-    return float_fallback::det_certificate(net.data(), w.data(), n, where) == 1;
-  }
-
-  static bool net_meets_premise(const rbg::SideFrame<B>& f, const Placement& pl) {
-    const int n = int(f.p.size()) - 1;
-    std::vector<V> net(triangle_point_count(n));
-    std::vector<FT> w;
-    return build_net(f, pl, net.data(), w) && rbg::satisfies_rbg_premise<B>(net.data(), w.data(), n, f.o);
   }
 
   /// Step (4): the net of one side, from the placement make_guarded() kept

@@ -44,7 +44,7 @@ inline std::string certify_rounded_net(const Vec2<double>* net, const double* we
   std::string where;
   // det J has degree 2n-2 (3n-3): at degree 20 the certificate takes about a
   // second per element, at degree 160 about half a minute (the verifier's).
-  if (n > 24)
+  if (n > float_fallback::kMaxCertifiedDegree)
     return std::string("constructed exactly from its doubles and rounded to nearest, its net fails ") + premise +
            " (det J is not certified above degree 24 in the mesher; bguard verify decides it)";
   const int cert = float_fallback::det_certificate(net, weights, n, where);

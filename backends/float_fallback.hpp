@@ -67,6 +67,11 @@ std::string point_string(const Vec2<double>& p);
 /// polynomial net: +1 certified regular, -1 certified irregular (a corner
 /// coefficient <= 0), 0 undecided. `where` receives what was measured.
 int det_certificate(const Vec2<double>* net, const double* weights, int n, std::string& where);
+
+/// The highest degree at which the mesher asks for det_certificate(): its
+/// cost grows steeply with the degree (about 30 s per element at degree
+/// 160); above it, the construction's premise alone (bguard verify decides).
+constexpr int kMaxCertifiedDegree = 24;
 /// The same for an exact net.
 int det_certificate(const Vec2<Rational>* net, const Rational* weights, int n, std::string& where);
 

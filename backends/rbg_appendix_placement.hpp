@@ -163,11 +163,7 @@ bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Direc
   (dir.sign_beta > 0 ? sl.left : sl.right).push_back(Bound<FT>{FT(-alpha) / dir.beta, dir.slope, {at0, at1}});
   return true;
 }
-template <PlacementNumbers B>
-bool add_halfplane(Slab<typename B::FT>& sl, const LineFrame<B>& fr, const Vec2<typename B::FT>& u,
-                   const Vec2<typename B::FT>& a) {
-  return add_halfplane<B>(sl, fr, Direction<B>(fr, u), a);
-}
+
 
 template <class FT>
 FT eval(const Bound<FT>& b, const FT& t) {
