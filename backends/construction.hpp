@@ -32,6 +32,7 @@ template <class B>
 struct ConstructionContext {
   typename B::FT mu{};
   OPoint o_point = OPoint::midpoint;
+  bool short_choices = true;  ///< PipelineOptions::short_choices
   /// Where a construction counts placements that used a simpler valid one
   /// (RBG App. A -> Sec. 3.3, rbg_appendix_placement.hpp); null: not counted
   /// (step 4 rebuilds the placements steps 1-2 counted).

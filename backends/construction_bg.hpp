@@ -20,7 +20,7 @@ struct BgConstruction {
   using Context = ConstructionContext<B>;
 
   static bool guardable(const Piece<B>& p, const Context&) { return curve_axis<B>(p.c).has_value(); }
-  static bool make_guarded(Piece<B>& p, const Context& ctx) { return bguard::make_guarded(p, ctx.mu, ctx.failure); }
+  static bool make_guarded(Piece<B>& p, const Context& ctx) { return bguard::make_guarded(p, ctx.mu, ctx.failure, ctx.short_choices); }
 
   static std::string element(const Piece<B>& p, int side, const Context&, Vec2<FT>* net, FT* weights,
                              bool self_check) {

@@ -37,15 +37,18 @@ struct SideGuard {
   Vec2<typename B::FT> x, o;
 };
 
+/// Without `with_o` only x is computed (the exact backend first tries a
+/// short guard, piece.hpp's shorten_guard(), and computes o only if that fails).
 template <Backend B>
 SideGuard<B> left_guard(const Poly<typename B::FT>& c, const CurveAxis<B>& ax, const typename B::FT& mu,
-                        const typename B::FT& w_hat) {
+                        const typename B::FT& w_hat, bool with_o = true) {
   using FT = typename B::FT;
   const auto& p0 = c.front();
   const auto& pn = c.back();
   SideGuard<B> g{ax, {}, {}};
   if (auto x = intersect_lines<B>(p0, ax.s_plus, pn, ax.s_minus)) g.x = *x;
   else g.x = (p0 + pn) / FT(2);
+  if (!with_o) return g;
   const FT w = B::norm(p0 - pn);
   g.o = g.x + (mu * (w * w / w_hat)) * ax.n;
   return g;

@@ -13,6 +13,7 @@
 #include "backends/envelope_intersection.hpp"
 #include "backends/exact_backend.hpp"
 #include "backends/guard.hpp"
+#include "backends/short_choices.hpp"
 #include "core/rational_bezier.hpp"
 
 namespace bguard {
@@ -186,6 +187,73 @@ void set_envelope(Piece<B>& p) {
   p.normal = p.left.axis.n;
 }
 
+/// Exact backend: a short guard o for one side (issue 10), or false.
+///
+/// Which point: the paper's o = x + mu (w^2/w_hat) n, lowered by 1/128 of
+/// its offset (to o* = x + (127/128) mu (w^2/w_hat) n) and rounded to a
+/// dyadic grid (short_choices.hpp) finer than half of o*'s distance to the
+/// sides of the open wedge W = {x + a s^+ - b s^-: a, b > 0} above x and to
+/// the paper's straight sides p_0 o and p_n o (distances in doubles). So
+/// the guarding triangle lies inside the paper's (the envelope shrinks by
+/// at most ~1/128 of its height and never grows, so step (2) sees no
+/// conflict the paper's envelopes would not have, and heights stay O(w^2),
+/// Lemma 3.7). Which piece step (2) bisects still depends on the heights,
+/// so the bisection counts can differ either way (on 8 + 8 poly100 C/D
+/// instances the element totals were equal; per instance within 1 %).
+///
+/// Why it is valid: it is kept only if it lies strictly inside W (decided
+/// exactly), and any o in W serves Sec. 3.2-3.3.1 as the paper's point does
+/// (the paper: "correct for any positive mu"): the control polygon lies in
+/// the triangle (p_0, x, p_n), so the guarding triangle (p_0, p_n, o)
+/// encloses the curve; n.o > n.x exceeds every control point's level;
+/// o - p_0 and o - p_n lie strictly inside the cone spanned by s^+ and -s^-
+/// (the columns' 1-vectors, Prop. 3.9); and r (on p_n o, Sec. 3.3.1) is
+/// strictly below o: with p_{n-1} = p_n - l s^+ - k s^- inside the triangle,
+/// k <= b where x = p_n - b s^-, while o - p_n has -s^- coefficient
+/// b + (o's b) > k. (Envelope convexity is checked by the caller.)
+inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, const Rational& mu,
+                        const Rational& w_hat) {
+  using namespace short_choice;
+  const double p0x = to_double(c.front().x), p0y = to_double(c.front().y), pnx = to_double(c.back().x),
+               pny = to_double(c.back().y);
+  const double w = std::abs(p0x - pnx) + std::abs(p0y - pny);
+  const double h = to_double(mu) * (w * w / to_double(w_hat));
+  const double nx = to_double(g.axis.n.x), ny = to_double(g.axis.n.y), xx = to_double(g.x.x), xy = to_double(g.x.y);
+  const double ox = xx + h * nx, oy = xy + h * ny;                                  // the paper's o
+  const double sx = xx + (127.0 / 128) * h * nx, sy = xy + (127.0 / 128) * h * ny;   // o*
+  // Distance from o* to the line through (ax, ay) with direction (ux, uy).
+  auto dist = [&](double ax, double ay, double ux, double uy) {
+    return std::abs(ux * (sy - ay) - uy * (sx - ax)) / std::hypot(ux, uy);
+  };
+  const double r = std::min({dist(xx, xy, to_double(g.axis.s_plus.x), to_double(g.axis.s_plus.y)),
+                             dist(xx, xy, to_double(g.axis.s_minus.x), to_double(g.axis.s_minus.y)),
+                             dist(p0x, p0y, ox - p0x, oy - p0y), dist(pnx, pny, ox - pnx, oy - pny)});
+  const auto k = grid_for(r / 2);
+  if (!k || !std::isfinite(sx) || !std::isfinite(sy)) return false;
+  Vec2<Rational> o{rational_from_double(std::ldexp(std::nearbyint(std::ldexp(sx, *k)), -*k)),
+                         rational_from_double(std::ldexp(std::nearbyint(std::ldexp(sy, *k)), -*k))};
+  // Strictly in W: cross(s^+, o - x) > 0 and cross(s^-, o - x) > 0.
+  if (ExactBackend::sign_cross_diff(o, g.x, g.axis.s_plus) >= 0 ||
+      ExactBackend::sign_cross_diff(o, g.x, g.axis.s_minus) >= 0)
+    return false;
+  // Short input (integers, small fractions) can make the formula's point
+  // shorter than the grid's: then it is kept.
+  if (bits(g.x) < bits(o)) {
+    const Rational wq = ExactBackend::norm(c.front() - c.back());
+    Vec2<Rational> f = g.x + (mu * (wq * wq / w_hat)) * g.axis.n;
+    if (bits(f) <= bits(o)) o = std::move(f);
+  }
+  g.o = std::move(o);
+  return true;
+}
+
+/// The formula's guard o = x + mu (w^2/w_hat) n (Sec. 3.2), exactly.
+inline void formula_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, const Rational& mu,
+                          const Rational& w_hat) {
+  const Rational w = ExactBackend::norm(c.front() - c.back());
+  g.o = g.x + (mu * (w * w / w_hat)) * g.axis.n;
+}
+
 }  // namespace detail
 
 /// Computes guards, envelope and box of a guardable piece. Precondition:
@@ -203,7 +271,7 @@ void set_envelope(Piece<B>& p) {
 /// the check holds (the envelope only grows). Each is counted as a guard
 /// fallback.
 template <Backend B>
-bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = nullptr) {
+bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = nullptr, bool short_choices = true) {
   using FT = typename B::FT;
   const auto ax = curve_axis<B>(p.c);
   if (!ax) {
@@ -220,8 +288,32 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
   rax.s_plus = -ax->s_plus;
   rax.d = -ax->d;
   rax.n = -ax->n;
-  p.left = left_guard<B>(p.c, *ax, mu, p.w_hat);
-  p.right = left_guard<B>(rc, rax, mu, p.w_hat);
+  constexpr bool exact = std::is_same_v<FT, Rational>;
+  p.left = left_guard<B>(p.c, *ax, mu, p.w_hat, !exact || !short_choices);
+  p.right = left_guard<B>(rc, rax, mu, p.w_hat, !exact || !short_choices);
+  if constexpr (exact) if (short_choices) {
+    // Short guards (issue 10), kept only if the envelope's Def. 3.5
+    // properties hold for them exactly; else the formula's guards.
+    const bool short_left = detail::short_guard(p.left, p.c, mu, p.w_hat);
+    const bool short_right = detail::short_guard(p.right, rc, mu, p.w_hat);
+    if (!short_left) detail::formula_guard(p.left, p.c, mu, p.w_hat);
+    if (!short_right) detail::formula_guard(p.right, rc, mu, p.w_hat);
+    bool ok = true;
+    if (short_left || short_right) {
+      // The wedges give every other property of Def. 3.5 (each guarding
+      // triangle encloses the control polygon, each guard strictly on its
+      // side); convexity at p_0 and p_n is checked (two guards deep in
+      // their wedges could make a reflex corner there; four left turns make
+      // a quadrilateral convex).
+      detail::set_envelope(p);
+      const auto& E = p.envelope;
+      ok = B::orientation(E[3], E[0], E[1]) > 0 && B::orientation(E[1], E[2], E[3]) > 0;
+    }
+    if (!ok) {
+      detail::formula_guard(p.left, p.c, mu, p.w_hat);
+      detail::formula_guard(p.right, rc, mu, p.w_hat);
+    }
+  }
   detail::set_envelope(p);
   if constexpr (std::is_same_v<FT, double>) {
     std::string failed;

@@ -12,6 +12,7 @@
 #include "backends/element_fallback.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/resolve_envelope_conflicts.hpp"
+#include "backends/short_choices.hpp"
 #include "backends/straight_element.hpp"
 #include "core/memory_budget.hpp"
 #include "backends/triangulate_domain.hpp"
@@ -168,6 +169,7 @@ class Mesher {
     res_.domain = sides_.mode;
     ctx_.mu = B::from_rational(opt_.mu);
     ctx_.o_point = opt_.o_point;
+    ctx_.short_choices = opt_.short_choices;
     self_check_ = opt_.self_check == SelfCheck::always ||
                   (opt_.self_check == SelfCheck::automatic && !std::is_same_v<FT, Rational>);
     return true;
@@ -305,6 +307,13 @@ class Mesher {
       if (B::compare(hi.y - lo.y, size) > 0) size = hi.y - lo.y;
       const FT margin = size / FT(10);
       rect_ = {V(FT(lo.x - margin), FT(lo.y - margin)), V(FT(hi.x + margin), FT(hi.y + margin))};
+      if constexpr (std::is_same_v<FT, Rational>) if (opt_.short_choices) {
+        // Any rectangle strictly around the envelopes will do: the simplest
+        // rationals between 5% and 10% margin (issue 10: short numbers).
+        const FT half = margin / FT(2);
+        rect_ = {V(simplest_between(FT(rect_[0].x), FT(lo.x - half)), simplest_between(FT(rect_[0].y), FT(lo.y - half))),
+                 V(simplest_between(FT(hi.x + half), FT(rect_[1].x)), simplest_between(FT(hi.y + half), FT(rect_[1].y)))};
+      }
       const std::size_t c0 = vertex_id(rect_[0]), c1 = vertex_id(V(rect_[1].x, rect_[0].y)), c2 = vertex_id(rect_[1]),
                         c3 = vertex_id(V(rect_[0].x, rect_[1].y));
       constraints.insert(constraints.end(), {{c0, c1}, {c1, c2}, {c2, c3}, {c3, c0}});
@@ -323,7 +332,8 @@ class Mesher {
       const V& a = vertices_[f[0]];
       const V& b = vertices_[f[1]];
       const V& c = vertices_[f[2]];
-      const V m{FT((FT(a.x + b.x) + c.x) / FT(3)), FT((FT(a.y + b.y) + c.y) / FT(3))};
+      V m{FT((FT(a.x + b.x) + c.x) / FT(3)), FT((FT(a.y + b.y) + c.y) / FT(3))};
+      if constexpr (std::is_same_v<FT, Rational>) if (opt_.short_choices) m = short_split_point(a, b, c, std::move(m));
       const std::size_t before = vertices_.size();
       const std::size_t mi = vertex_id(m);
       if (mi < before) return fail(Step::triangulate, "centroid of a split triangle coincides with a vertex (rounding)");
@@ -334,6 +344,25 @@ class Mesher {
     }
     stage_->count("triangles") = tri.faces.size();
     return true;
+  }
+
+  /// Exact backend: the split point of Sec. 3.4 (3) can be any point
+  /// strictly inside the triangle (it only has to make three positively
+  /// oriented triangles): the centroid rounded to a dyadic grid finer than a
+  /// quarter of the triangle's inradius, if that point is strictly inside
+  /// (decided exactly) and shorter; else the centroid (issue 10).
+  static V short_split_point(const V& a, const V& b, const V& c, V m) {
+    using namespace short_choice;
+    const double ax = to_double(a.x), ay = to_double(a.y), bx = to_double(b.x), by = to_double(b.y),
+                 cx = to_double(c.x), cy = to_double(c.y);
+    const double area2 = std::abs((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+    const double perimeter = std::hypot(bx - ax, by - ay) + std::hypot(cx - bx, cy - by) + std::hypot(ax - cx, ay - cy);
+    const auto k = grid_for(area2 / perimeter / 4);  // inradius = 2 area / perimeter
+    if (!k) return m;
+    V r = round_dyadic(m, *k);
+    if (bits(r) >= bits(m)) return m;
+    if (B::orientation(a, b, r) > 0 && B::orientation(b, c, r) > 0 && B::orientation(c, a, r) > 0) return r;
+    return m;
   }
 
   /// Edge control points of mesh edge (u -> v), n+1 points; stored once per

@@ -28,6 +28,11 @@ struct PipelineOptions {
   DomainMode domain = DomainMode::auto_detect;  ///< overrides the file's mode unless auto
   bool check_input = true;                 ///< run the exact Sec. 3.1 checks first
   SelfCheck self_check = SelfCheck::automatic;
+  /// Exact backend: free choices (BG guards, split points, the bbox
+  /// rectangle) as short dyadic points inside their regions
+  /// (backends/short_choices.hpp, issue 10); false: the paper's formulas.
+  /// The float backend always uses the formulas (its doubles are short).
+  bool short_choices = true;
   int max_depth = 1100;                    ///< depth of a piece below its input curve (a 1e-300 rad corner needs ~1000)
   std::size_t max_pieces = 4'000'000;      ///< total curve pieces, bounds memory
   std::size_t max_memory = 0;              ///< resident bytes (core/memory_budget.hpp); 0 = the default

@@ -30,6 +30,9 @@ int usage_error(const std::string& why) {
                "                  [--o-point midpoint|p0|below-w|below-half-w]\n"
                "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n"
                "                  [--self-check auto|always|never] [--max-memory SIZE] [--optimize SPEC]\n"
+               "                  [--free-choices short|paper]\n"
+               "  --free-choices: exact backend: the guards, split points and bbox rectangle as short\n"
+               "                dyadic points inside their valid regions (default), or the paper's formulas\n"
                "  --optimize: the optimisation stage after step (5) (bguard optimize; SPEC: default,\n"
                "                or target=L,iterations=K,keep-straight)\n"
                "  --max-memory: resident-memory budget, e.g. 4G or 512M (default: 3/4 of the\n"
@@ -87,7 +90,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
 }  // namespace
 
 int run_mesh(int argc, char** argv) {
-  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory;
+  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory, free_choices = "short";
   std::string construction = "auto", o_point = "midpoint", optimize;
   bool check = true;
   for (int i = 1; i < argc; ++i) {
@@ -104,6 +107,7 @@ int run_mesh(int argc, char** argv) {
     else if (a == "--optimize") { if (!value(optimize)) return usage_error("--optimize needs a spec (default, or target=L,iterations=K,keep-straight)"); }
     else if (a == "--max-memory") { if (!value(max_memory)) return usage_error("--max-memory needs a size (e.g. 4G)"); }
     else if (a == "--self-check") { if (!value(self_check)) return usage_error("--self-check needs auto|always|never"); }
+    else if (a == "--free-choices") { if (!value(free_choices)) return usage_error("--free-choices needs short|paper"); }
     else if (a == "-h" || a == "--help") return usage_error("help"), kExitOk;
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     else if (input.empty()) input = a;
@@ -128,6 +132,9 @@ int run_mesh(int argc, char** argv) {
   else if (self_check == "always") opt.self_check = SelfCheck::always;
   else if (self_check == "never") opt.self_check = SelfCheck::never;
   else return usage_error("--self-check must be auto, always or never");
+  if (free_choices == "short") opt.short_choices = true;
+  else if (free_choices == "paper") opt.short_choices = false;
+  else return usage_error("--free-choices must be short or paper, got '" + free_choices + "'");
   if (!with_backend(backend, [](auto) {})) return usage_error("unknown backend '" + backend + "' (" + backend_names() + ")");
   const auto cons = parse_construction(construction);
   if (!cons) return usage_error("unknown construction '" + construction + "' (auto, " + construction_list() + ")");

@@ -86,7 +86,11 @@ TEST(FixtureDifferential, FloatMatchesExactUpToRounding) {
     if (fx["float"]["outcome"] != "success") continue;
     SCOPED_TRACE(fx["name"].get<std::string>());
     const CurveSet set = read_curves(kFixtures + fx["file"].get<std::string>());
-    const auto e = run_pipeline<ExactBackend>(set, PipelineOptions{});
+    // The paper's formulas for the free choices: the float backend's
+    // construction (short choices are compared below, ShortChoicesDifferential).
+    PipelineOptions paper;
+    paper.short_choices = false;
+    const auto e = run_pipeline<ExactBackend>(set, paper);
     const auto f = run_pipeline<FloatBackend>(set, PipelineOptions{});
     ASSERT_TRUE(e.ok && f.ok);
     ASSERT_EQ(e.stats.pieces, f.stats.pieces);
@@ -108,6 +112,32 @@ TEST(FixtureDifferential, FloatMatchesExactUpToRounding) {
         worst = std::max({worst, std::fabs(a.x.get_d() - b.x), std::fabs(a.y.get_d() - b.y)});
       }
     EXPECT_LE(worst, 1e-9 * scale) << "largest float-exact difference " << worst << " at scale " << scale;
+  }
+}
+
+// Construction vs construction (issue 10): the exact backend's short free
+// choices against the paper's formulas, on every fixture both mesh. The
+// short guards lie inside the paper's guarding triangles (piece.hpp,
+// short_guard()); on these fixtures step (2) needs no more bisections (not
+// a theorem: which piece is bisected depends on heights); the written
+// numbers are shorter; the verifier certifies the short mesh (also in
+// ExpectedCountsAndCertifiedByTheVerifier, which runs the default).
+TEST(ShortChoicesDifferential, NoMoreBisectionsAndShorterNumbersThanThePaperFormulas) {
+  for (const auto& fx : expected_fixtures()) {
+    if (fx["exact"]["outcome"] != "success") continue;
+    SCOPED_TRACE(fx["name"].get<std::string>());
+    const CurveSet set = read_curves(kFixtures + fx["file"].get<std::string>());
+    PipelineOptions paper;
+    paper.short_choices = false;
+    const auto s = run_pipeline<ExactBackend>(set, PipelineOptions{});
+    const auto f = run_pipeline<ExactBackend>(set, paper);
+    ASSERT_TRUE(s.ok && f.ok);
+    EXPECT_LE(s.stats.count("step2", "bisections"), f.stats.count("step2", "bisections"));
+    EXPECT_LE(s.stats.pieces, f.stats.pieces);
+    EXPECT_LE(s.stats.numbers.numerator_bits_total + s.stats.numbers.denominator_bits_total,
+              f.stats.numbers.numerator_bits_total + f.stats.numbers.denominator_bits_total);
+    const verify::VerifyReport rep = verify::verify_mesh(exact_copy(s.mesh), set);
+    EXPECT_TRUE(rep.certified()) << rep.summary();
   }
 }
 
