@@ -50,6 +50,7 @@
 #include "backends/float_fallback.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/rbg_appendix_placement.hpp"
+#include "backends/short_choices.hpp"
 
 namespace bguard {
 
@@ -486,6 +487,54 @@ std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<type
   else return Vec2<typename B::FT>{typename B::FT(L::approx(x->x)), typename B::FT(L::approx(x->y))};
 }
 
+/// Exact backend: a short tip for Sec. 3.3 (issue 10, backends/short_choices.hpp),
+/// or nullopt. The formula's tip low + raise n, lowered by 1/128 of the
+/// raise and rounded to a dyadic grid finer than half of its distance (in
+/// doubles) to every boundary line of R, to the lines through p_0 and p_n
+/// along d, and to the formula's straight sides p_0 tip and p_n tip (so the
+/// element lies inside the formula's and heights stay O(w^2), Lemma 7). It
+/// is kept only if it lies strictly inside R, strictly above both endpoints
+/// along n, in Lemma 7's slab (decided exactly) and is shorter. Those are
+/// the properties Sec. 3.3's construction uses of its tip: L between the
+/// straight sides' entry into R and the tip exists, q_0 and q_{n-1} lie in
+/// the cones, and q_{n-1} follows q_0 along d (the slab lies strictly
+/// between p_0 and p_n along d); place_sec33_exact() still checks each and
+/// falls back to the formula's tip if one fails.
+inline std::optional<Vec2<Rational>> short_tip(const std::vector<HalfPlane<Rational>>& hs, const Poly<Rational>& c,
+                                               const Vec2<Rational>& d, const Vec2<Rational>& nn,
+                                               const Vec2<Rational>& low, const Rational& raise,
+                                               const Vec2<Rational>& formula) {
+  using namespace short_choice;
+  const double lx = to_double(low.x), ly = to_double(low.y), nx = to_double(nn.x), ny = to_double(nn.y);
+  const double rs = to_double(raise);
+  const double tx = lx + (127.0 / 128) * rs * nx, ty = ly + (127.0 / 128) * rs * ny;  // the lowered tip
+  const double fx = lx + rs * nx, fy = ly + rs * ny;
+  auto dist = [&](double ax, double ay, double ux, double uy) {
+    return std::abs(ux * (ty - ay) - uy * (tx - ax)) / std::hypot(ux, uy);
+  };
+  const Vec2<Rational>& p0 = c.front();
+  const Vec2<Rational>& pn = c.back();
+  const double p0x = to_double(p0.x), p0y = to_double(p0.y), pnx = to_double(pn.x), pny = to_double(pn.y);
+  const double dx = to_double(d.x), dy = to_double(d.y);
+  double r = std::min({dist(p0x, p0y, fx - p0x, fy - p0y), dist(pnx, pny, fx - pnx, fy - pny), dist(p0x, p0y, dx, dy),
+                       dist(pnx, pny, dx, dy)});
+  for (const auto& h : hs) r = std::min(r, dist(to_double(h.a.x), to_double(h.a.y), to_double(h.u.x), to_double(h.u.y)));
+  const auto k = grid_for(r / 2);
+  if (!k || !std::isfinite(tx) || !std::isfinite(ty)) return std::nullopt;
+  Vec2<Rational> t{rational_from_double(std::ldexp(std::nearbyint(std::ldexp(tx, *k)), -*k)),
+                   rational_from_double(std::ldexp(std::nearbyint(std::ldexp(ty, *k)), -*k))};
+  if (bits(t) >= bits(formula)) return std::nullopt;
+  for (const auto& h : hs)  // strictly inside R: cross(u, t - a) > 0
+    if (ExactBackend::sign_cross_diff(t, h.a, h.u) >= 0) return std::nullopt;
+  for (const Vec2<Rational>* e : {&p0, &pn})
+    if (ExactBackend::sign_dot(nn, t - *e) <= 0) return std::nullopt;
+  const std::size_t n = c.size() - 1;
+  const Rational level = dot(d, t);
+  if (cmp(level, Rational(dot(d, c[0] + c[1]) / 2)) < 0 || cmp(level, Rational(dot(d, c[n - 1] + c[n]) / 2)) > 0)
+    return std::nullopt;
+  return t;
+}
+
 /// Where the segment from `from` (outside or on the boundary of the region)
 /// to `to` (strictly inside) enters the region: the largest entry parameter
 /// over the half-planes, as a point.
@@ -836,6 +885,13 @@ struct RbgConstruction {
   /// (and q_{n-1} alike), and q_i = ((n-1-i) q_0 + i q_{n-1}) / (n-1).
   static std::optional<Placement> place_sec33_exact(const rbg::SideFrame<B>& f, const Piece<B>& p,
                                                     const Context& ctx, bool full_q = true) {
+    if (ctx.short_choices)
+      if (auto pl = place_sec33_exact_with(f, p, ctx, full_q, true)) return pl;
+    return place_sec33_exact_with(f, p, ctx, full_q, false);
+  }
+  /// With `short_tip`: the tip of rbg::short_tip() when it has one (issue 10).
+  static std::optional<Placement> place_sec33_exact_with(const rbg::SideFrame<B>& f, const Piece<B>& p,
+                                                         const Context& ctx, bool full_q, bool short_tip) {
     using namespace exact_iv;
     const int n = int(f.p.size()) - 1;
     const V& p0 = f.p.front();
@@ -864,6 +920,8 @@ struct RbgConstruction {
       }
     }
     pl.tip = *low + raise * nn;
+    if (short_tip)  // else the formula's (a later check failing with it: the caller retries with the formula's)
+      if (auto t = rbg::short_tip(hs, f.p, d, nn, *low, raise, pl.tip)) pl.tip = std::move(*t);
     if (n == 1) return pl;
     const IvVec TIP = enclose(pl.tip);
     // L's level: the entry points' levels n.from + s_max n.(tip - from) and the tip's, enclosed.

@@ -180,6 +180,7 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
     ConstructionContext<B> ctx;
     ctx.mu = Q(1, 100);
     ctx.o_point = o;
+    ctx.short_choices = false;  // the formulas (short tips: RbgShortTip below)
     for (const Piece<B>& p : random_pieces(rng, 300)) {
       for (int side = 0; side < 2; ++side) {
         const auto f = RbgConstruction<B>::frame(p, side, ctx);
@@ -225,6 +226,44 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
   }
   EXPECT_GT(placed, 500);
   EXPECT_GT(unguardable, 50);
+}
+
+// Issue 10: with short choices the Sec. 3.3 placement takes a short tip
+// (rbg::short_tip()) where one is valid. Every such placement exists where
+// the formula's does, its net meets Theorem 1's premise (Lemma 4 sectors on
+// the auxiliary net, Lemma 6: positive, simple net), its tip lies in the
+// formula's element (below it along n), and it is shorter.
+TEST(RbgShortTip, PlacementsMeetTheoremOnePremiseAndAreShorter) {
+  std::mt19937_64 rng(7);
+  int shortened = 0, placed = 0;
+  for (OPoint o : {OPoint::midpoint, OPoint::p0, OPoint::below_w}) {
+    ConstructionContext<B> paper, shorter;
+    paper.mu = shorter.mu = Q(1, 100);
+    paper.o_point = shorter.o_point = o;
+    paper.short_choices = false;
+    for (const Piece<B>& p : random_pieces(rng, 300)) {
+      for (int side = 0; side < 2; ++side) {
+        const auto f = RbgConstruction<B>::frame(p, side, paper);
+        if (!f) continue;
+        const auto ref = RbgConstruction<B>::place_sec33_exact(*f, p, paper);
+        const auto sh = RbgConstruction<B>::place_sec33_exact(*f, p, shorter);
+        ASSERT_EQ(ref.has_value(), sh.has_value());
+        if (!ref) continue;
+        ++placed;
+        if (sh->tip == ref->tip) continue;
+        ++shortened;
+        EXPECT_LT(short_choice::bits(sh->tip), short_choice::bits(ref->tip));
+        EXPECT_LT(dot(f->axis.n, sh->tip), dot(f->axis.n, ref->tip));
+        const int n = int(f->p.size()) - 1;
+        std::vector<V> net(triangle_point_count(n));
+        std::vector<Q> w;
+        ASSERT_TRUE(RbgConstruction<B>::build_net(*f, *sh, net.data(), w));
+        EXPECT_TRUE(rbg::satisfies_rbg_premise<B>(net.data(), w.data(), n, f->o));
+      }
+    }
+  }
+  EXPECT_GT(placed, 500);
+  EXPECT_GT(shortened, placed / 2);
 }
 
 TEST(StraightElementExact, EqualsTheStepwiseSums) {
