@@ -521,8 +521,7 @@ inline std::optional<Vec2<Rational>> short_tip(const std::vector<HalfPlane<Ratio
   for (const auto& h : hs) r = std::min(r, dist(to_double(h.a.x), to_double(h.a.y), to_double(h.u.x), to_double(h.u.y)));
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(tx) || !std::isfinite(ty)) return std::nullopt;
-  Vec2<Rational> t{rational_from_double(std::ldexp(std::nearbyint(std::ldexp(tx, *k)), -*k)),
-                   rational_from_double(std::ldexp(std::nearbyint(std::ldexp(ty, *k)), -*k))};
+  Vec2<Rational> t = grid_point(tx, ty, *k);
   if (bits(t) >= bits(formula)) return std::nullopt;
   for (const auto& h : hs)  // strictly inside R: cross(u, t - a) > 0
     if (ExactBackend::sign_cross_diff(t, h.a, h.u) >= 0) return std::nullopt;

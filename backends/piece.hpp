@@ -230,8 +230,7 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, con
                              dist(p0x, p0y, ox - p0x, oy - p0y), dist(pnx, pny, ox - pnx, oy - pny)});
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(sx) || !std::isfinite(sy)) return false;
-  Vec2<Rational> o{rational_from_double(std::ldexp(std::nearbyint(std::ldexp(sx, *k)), -*k)),
-                         rational_from_double(std::ldexp(std::nearbyint(std::ldexp(sy, *k)), -*k))};
+  Vec2<Rational> o = grid_point(sx, sy, *k);
   // Strictly in W: cross(s^+, o - x) > 0 and cross(s^-, o - x) > 0.
   if (ExactBackend::sign_cross_diff(o, g.x, g.axis.s_plus) >= 0 ||
       ExactBackend::sign_cross_diff(o, g.x, g.axis.s_minus) >= 0)

@@ -59,6 +59,14 @@ inline std::optional<int> grid_for(double radius) {
   return 1 - e;            // 2^-(1-e) = 2^(e-1) <= radius
 }
 
+/// The point (x, y) (doubles) rounded to the dyadic grid of spacing 2^-k,
+/// exactly as rationals (rounding a double to a coarser dyadic grid is
+/// exact in doubles).
+inline Vec2<Rational> grid_point(double x, double y, int k) {
+  return {rational_from_double(std::ldexp(std::nearbyint(std::ldexp(x, k)), -k)),
+          rational_from_double(std::ldexp(std::nearbyint(std::ldexp(y, k)), -k))};
+}
+
 /// p rounded to the dyadic grid of spacing 2^-k.
 inline Vec2<Rational> round_dyadic(const Vec2<Rational>& p, int k) { return {round_dyadic(p.x, k), round_dyadic(p.y, k)}; }
 
