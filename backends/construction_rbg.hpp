@@ -509,9 +509,7 @@ inline std::optional<Vec2<Rational>> short_tip(const std::vector<HalfPlane<Ratio
   const double rs = to_double(raise);
   const double tx = lx + (127.0 / 128) * rs * nx, ty = ly + (127.0 / 128) * rs * ny;  // the lowered tip
   const double fx = lx + rs * nx, fy = ly + rs * ny;
-  auto dist = [&](double ax, double ay, double ux, double uy) {
-    return std::abs(ux * (ty - ay) - uy * (tx - ax)) / std::hypot(ux, uy);
-  };
+  auto dist = [&](double ax, double ay, double ux, double uy) { return distance_to_line(tx, ty, ax, ay, ux, uy); };
   const Vec2<Rational>& p0 = c.front();
   const Vec2<Rational>& pn = c.back();
   const double p0x = to_double(p0.x), p0y = to_double(p0.y), pnx = to_double(pn.x), pny = to_double(pn.y);

@@ -37,6 +37,16 @@ struct SideGuard {
   Vec2<typename B::FT> x, o;
 };
 
+/// The paper's guard point o = x + mu (w^2 / w_hat) n (Sec. 3.2) of a side
+/// guard whose x and axis are set (1-norm width w, BG Sec. 3.7).
+template <Backend B>
+Vec2<typename B::FT> paper_guard_point(const SideGuard<B>& g, const Poly<typename B::FT>& c, const typename B::FT& mu,
+                                       const typename B::FT& w_hat) {
+  using FT = typename B::FT;
+  const FT w = B::norm(c.front() - c.back());
+  return g.x + (mu * (w * w / w_hat)) * g.axis.n;
+}
+
 /// Without `with_o` only x is computed (the exact backend first tries a
 /// short guard, piece.hpp's shorten_guard(), and computes o only if that fails).
 template <Backend B>
@@ -48,9 +58,7 @@ SideGuard<B> left_guard(const Poly<typename B::FT>& c, const CurveAxis<B>& ax, c
   SideGuard<B> g{ax, {}, {}};
   if (auto x = intersect_lines<B>(p0, ax.s_plus, pn, ax.s_minus)) g.x = *x;
   else g.x = (p0 + pn) / FT(2);
-  if (!with_o) return g;
-  const FT w = B::norm(p0 - pn);
-  g.o = g.x + (mu * (w * w / w_hat)) * ax.n;
+  if (with_o) g.o = paper_guard_point<B>(g, c, mu, w_hat);
   return g;
 }
 

@@ -221,10 +221,7 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, con
   const double nx = to_double(g.axis.n.x), ny = to_double(g.axis.n.y), xx = to_double(g.x.x), xy = to_double(g.x.y);
   const double ox = xx + h * nx, oy = xy + h * ny;                                  // the paper's o
   const double sx = xx + (127.0 / 128) * h * nx, sy = xy + (127.0 / 128) * h * ny;   // o*
-  // Distance from o* to the line through (ax, ay) with direction (ux, uy).
-  auto dist = [&](double ax, double ay, double ux, double uy) {
-    return std::abs(ux * (sy - ay) - uy * (sx - ax)) / std::hypot(ux, uy);
-  };
+  auto dist = [&](double ax, double ay, double ux, double uy) { return distance_to_line(sx, sy, ax, ay, ux, uy); };
   const double r = std::min({dist(xx, xy, to_double(g.axis.s_plus.x), to_double(g.axis.s_plus.y)),
                              dist(xx, xy, to_double(g.axis.s_minus.x), to_double(g.axis.s_minus.y)),
                              dist(p0x, p0y, ox - p0x, oy - p0y), dist(pnx, pny, ox - pnx, oy - pny)});
@@ -238,19 +235,11 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, con
   // Short input (integers, small fractions) can make the formula's point
   // shorter than the grid's: then it is kept.
   if (bits(g.x) < bits(o)) {
-    const Rational wq = ExactBackend::norm(c.front() - c.back());
-    Vec2<Rational> f = g.x + (mu * (wq * wq / w_hat)) * g.axis.n;
+    Vec2<Rational> f = paper_guard_point<ExactBackend>(g, c, mu, w_hat);
     if (bits(f) <= bits(o)) o = std::move(f);
   }
   g.o = std::move(o);
   return true;
-}
-
-/// The formula's guard o = x + mu (w^2/w_hat) n (Sec. 3.2), exactly.
-inline void formula_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, const Rational& mu,
-                          const Rational& w_hat) {
-  const Rational w = ExactBackend::norm(c.front() - c.back());
-  g.o = g.x + (mu * (w * w / w_hat)) * g.axis.n;
 }
 
 }  // namespace detail
@@ -295,8 +284,8 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
     // properties hold for them exactly; else the formula's guards.
     const bool short_left = detail::short_guard(p.left, p.c, mu, p.w_hat);
     const bool short_right = detail::short_guard(p.right, rc, mu, p.w_hat);
-    if (!short_left) detail::formula_guard(p.left, p.c, mu, p.w_hat);
-    if (!short_right) detail::formula_guard(p.right, rc, mu, p.w_hat);
+    if (!short_left) p.left.o = paper_guard_point<B>(p.left, p.c, mu, p.w_hat);
+    if (!short_right) p.right.o = paper_guard_point<B>(p.right, rc, mu, p.w_hat);
     bool ok = true;
     if (short_left || short_right) {
       // The wedges give every other property of Def. 3.5 (each guarding
@@ -309,8 +298,8 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
       ok = B::orientation(E[3], E[0], E[1]) > 0 && B::orientation(E[1], E[2], E[3]) > 0;
     }
     if (!ok) {
-      detail::formula_guard(p.left, p.c, mu, p.w_hat);
-      detail::formula_guard(p.right, rc, mu, p.w_hat);
+      if (short_left) p.left.o = paper_guard_point<B>(p.left, p.c, mu, p.w_hat);
+      if (short_right) p.right.o = paper_guard_point<B>(p.right, rc, mu, p.w_hat);
     }
   }
   detail::set_envelope(p);

@@ -70,13 +70,13 @@ inline Vec2<Rational> grid_point(double x, double y, int k) {
 /// p rounded to the dyadic grid of spacing 2^-k.
 inline Vec2<Rational> round_dyadic(const Vec2<Rational>& p, int k) { return {round_dyadic(p.x, k), round_dyadic(p.y, k)}; }
 
-/// Distance (Euclidean, double estimate) from the point a + h to the line
-/// through a with direction u.
-inline double distance_to_line(const Vec2<Rational>& h, const Vec2<Rational>& u) {
-  const double hx = to_double(h.x), hy = to_double(h.y), ux = to_double(u.x), uy = to_double(u.y);
+/// Distance (Euclidean, in doubles: an estimate for choosing a grid, never
+/// a decision) from (px, py) to the line through (ax, ay) with direction
+/// (ux, uy); 0 for a zero direction.
+inline double distance_to_line(double px, double py, double ax, double ay, double ux, double uy) {
   const double len = std::hypot(ux, uy);
   if (!(len > 0)) return 0;
-  return std::abs(ux * hy - uy * hx) / len;
+  return std::abs(ux * (py - ay) - uy * (px - ax)) / len;
 }
 
 /// Bits of the longest numerator or denominator of p (for choosing whether

@@ -75,7 +75,7 @@ int run_clean(int argc, char** argv) {
   CurveSet set;
   std::vector<clean::InputLoop> loops;
   std::vector<FillRule> rules;
-  try {
+  const auto read_input = [&] {
     if (has_svg_extension(input)) {
       // The SVG's shapes with their own fill rules (one shape per element).
       ImportNotes notes;
@@ -83,7 +83,7 @@ int run_clean(int argc, char** argv) {
       OutlineOptions oo;
       oo.run_input_checks = false;
       ImportResult ir = outline_to_curves(shapes, input, oo);
-      for (const auto& [kind, e] : ir.notes.kinds) notes.kinds[kind] = e;
+      notes.merge(ir.notes);
       if (notes.has_warnings())
         throw InputError(input, -1, "",
                          notes.lines().front() + " (bguard import svg reports and leaves such parts out)");
@@ -101,13 +101,8 @@ int run_clean(int argc, char** argv) {
       loops = clean::find_input_loops(set);
       rules = {rule};
     }
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard clean: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard clean: %s\n", e.what());
-    return kExitInvalidInput;
-  }
+  };
+  if (const auto code = exit_on_file_errors("bguard clean", read_input)) return *code;
   const clean::CleanResult r = clean::clean_curves(set, loops, rules, opt);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s: %zu curves (%zu closed loops) -> %zu curves; %zu changes; %.1f ms\n", input.c_str(),

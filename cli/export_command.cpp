@@ -36,14 +36,6 @@ int usage(const char* why) {
   return kExitUsage;
 }
 
-std::optional<int> small_int(const std::string& v, int lo, int hi) {
-  char* end = nullptr;
-  if (v.empty()) return std::nullopt;
-  const long k = std::strtol(v.c_str(), &end, 10);
-  if (*end || k < lo || k > hi) return std::nullopt;
-  return int(k);
-}
-
 bool ends_with(const std::string& s, const char* suffix) {
   const std::string x(suffix);
   return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
@@ -79,13 +71,13 @@ int run_export(int argc, char** argv) {
       if (!value() || (v != "bezier" && v != "lagrange")) return usage("--vtk-cells needs bezier or lagrange");
       opt.vtk_cells = v == "bezier" ? io::VtkCells::bezier : io::VtkCells::lagrange;
     } else if (a == "--iso") {
-      const auto k = value() ? small_int(v, 0, 64) : std::nullopt;
+      const auto k = value() ? parse_count(v, 0, 64) : std::nullopt;
       if (!k) return usage("--iso needs an integer in [0, 64]");
-      opt.iso = *k;
+      opt.iso = int(*k);
     } else if (a == "--samples") {
-      const auto k = value() ? small_int(v, 1, 4096) : std::nullopt;
+      const auto k = value() ? parse_count(v, 1, 4096) : std::nullopt;
       if (!k) return usage("--samples needs an integer in [1, 4096]");
-      opt.samples = *k;
+      opt.samples = int(*k);
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (mesh_path.empty()) {
@@ -106,20 +98,15 @@ int run_export(int argc, char** argv) {
 
   Mesh<Rational> mesh;
   CurveSet curves;
-  try {
-    mesh = read_mesh(mesh_path);
-    if (!curves_path.empty()) {
-      curves = read_curves(curves_path);
-      opt.curves = &curves;
-    }
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard export: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard export: invalid input: %s\n", e.what());
-    return kExitInvalidInput;
-  }
-  try {
+  if (const auto code = exit_on_file_errors("bguard export", [&] {
+        mesh = read_mesh(mesh_path);
+        if (!curves_path.empty()) {
+          curves = read_curves(curves_path);
+          opt.curves = &curves;
+        }
+      }, "invalid input: "))
+    return *code;
+  const auto write = [&] {
     const io::ExportSummary sum = to == "msh"   ? io::export_msh(out_path, mesh, opt)
                                   : to == "vtu" ? io::export_vtu(out_path, mesh, opt)
                                                 : io::export_svg(out_path, mesh, opt);
@@ -128,14 +115,8 @@ int run_export(int argc, char** argv) {
     if (curves_path.empty() && to == "msh")
       std::fprintf(stderr, "bguard export: note: without --curves the physical groups are per curve only "
                            "(the mesh does not store roles or ids)\n");
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard export: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard export: cannot export: %s\n", e.what());
-    return kExitInvalidInput;
-  }
-  return kExitOk;
+  };
+  return exit_on_file_errors("bguard export", write, "cannot export: ").value_or(kExitOk);
 }
 
 }  // namespace bguard::cli

@@ -35,11 +35,9 @@ int usage(const char* why) {
 }
 
 bool parse_u64(const char* s, unsigned long long* out) {
-  if (!s || !*s || *s == '-') return false;
-  char* end = nullptr;
-  errno = 0;
-  *out = std::strtoull(s, &end, 10);
-  return !*end && errno == 0;
+  const auto k = s ? parse_count(s, 0, ~0ULL) : std::nullopt;
+  if (k) *out = *k;
+  return k.has_value();
 }
 }  // namespace
 
@@ -106,15 +104,9 @@ int run_gen(int argc, char** argv) {
     return kExitOk;
   }
   if (!stats_dir.empty()) {
-    try {
-      std::fputs(gen::dataset_stats(stats_dir).c_str(), stdout);
-    } catch (const IoError& e) {
-      std::fprintf(stderr, "bguard gen: %s\n", e.what());
-      return kExitIo;
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "bguard gen: invalid dataset file: %s\n", e.what());
-      return kExitInvalidInput;
-    }
+    if (const auto code = exit_on_file_errors(
+            "bguard gen", [&] { std::fputs(gen::dataset_stats(stats_dir).c_str(), stdout); }, "invalid dataset file: "))
+      return *code;
     return kExitOk;
   }
   if (p.dataset.empty()) return usage("missing DATASET (bguard gen --list names them)");

@@ -94,11 +94,9 @@ int run_import(int argc, char** argv) {
     } else if (a == "--strict") {
       strict = true;
     } else if (a == "--max-bytes" && kind == "svg") {
-      char* end = nullptr;
-      const bool ok = value() && !v.empty();
-      const unsigned long long n = ok ? std::strtoull(v.c_str(), &end, 10) : 0;
-      if (!ok || *end || n == 0) return usage("--max-bytes needs a positive integer");
-      svg.max_bytes = std::size_t(n);
+      const auto n = value() ? parse_count(v, 1, ~0ULL) : std::nullopt;
+      if (!n) return usage("--max-bytes needs a positive integer");
+      svg.max_bytes = std::size_t(*n);
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (input.empty()) {
@@ -113,15 +111,9 @@ int run_import(int argc, char** argv) {
   svg.as = as;
   const auto t0 = std::chrono::steady_clock::now();
   ImportResult r;
-  try {
-    r = kind == "svg" ? import_svg(input, svg) : import_font_glyph(input, glyph, as);
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard import: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard import: %s\n", e.what());
-    return kExitInvalidInput;
-  }
+  if (const auto code = exit_on_file_errors(
+          "bguard import", [&] { r = kind == "svg" ? import_svg(input, svg) : import_font_glyph(input, glyph, as); }))
+    return *code;
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   print_summary(r, input, ms);
   if (strict && r.notes.has_warnings()) {

@@ -114,16 +114,11 @@ int run_optimize(int argc, char** argv) {
 
   Mesh<Rational> mesh;
   CurveSet curves;
-  try {
-    mesh = read_mesh(mesh_path);
-    curves = read_curves(curves_path);
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard optimize: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard optimize: invalid input: %s\n", e.what());
-    return kExitInvalidInput;
-  }
+  if (const auto code = exit_on_file_errors("bguard optimize", [&] {
+        mesh = read_mesh(mesh_path);
+        curves = read_curves(curves_path);
+      }, "invalid input: "))
+    return *code;
   const bool doubles = numbers_of(mesh_path) == "double";
   const opt::OptimizeResult r = opt::optimize_mesh(mesh, curves, doubles, o);
   auto write_stats = [&]() -> bool {

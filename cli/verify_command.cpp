@@ -53,11 +53,9 @@ int run_verify(int argc, char** argv) {
       if (!value()) return usage("--report needs a file");
       report_path = v;
     } else if (a == "--max-subdivisions") {
-      char* end = nullptr;
-      const bool ok = value() && !v.empty();
-      const unsigned long long k = ok ? std::strtoull(v.c_str(), &end, 10) : 0;
-      if (!ok || *end) return usage("--max-subdivisions needs a non-negative integer");
-      opt.jacobian.max_subdivisions = std::size_t(k);
+      const auto k = value() ? parse_count(v, 0, ~0ULL) : std::nullopt;
+      if (!k) return usage("--max-subdivisions needs a non-negative integer");
+      opt.jacobian.max_subdivisions = std::size_t(*k);
     } else if (a == "--conformance") {
       if (!value() || (v != "exact" && v != "rounded")) return usage("--conformance needs exact or rounded");
       opt.conformance = v == "exact" ? verify::ConformanceMode::exact : verify::ConformanceMode::rounded;
@@ -91,16 +89,11 @@ int run_verify(int argc, char** argv) {
   if (curves_path.empty()) return usage("missing --curves INPUT.json");
   Mesh<Rational> mesh;
   CurveSet curves;
-  try {
-    mesh = read_mesh(mesh_path);
-    curves = read_curves(curves_path);
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard verify: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard verify: invalid input: %s\n", e.what());
-    return kExitInvalidInput;
-  }
+  if (const auto code = exit_on_file_errors("bguard verify", [&] {
+        mesh = read_mesh(mesh_path);
+        curves = read_curves(curves_path);
+      }, "invalid input: "))
+    return *code;
   const verify::VerifyReport rep = verify::verify_mesh(mesh, curves, opt);
   std::fprintf(stderr, "bguard verify %s: %s", mesh_path.c_str(), rep.summary().c_str());
   if (!report_path.empty()) {

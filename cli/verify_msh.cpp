@@ -1,5 +1,7 @@
 #include "cli/verify_msh.hpp"
 
+#include "cli/args.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -52,15 +54,8 @@ nlohmann::json num(double v) {
 
 int run_verify_msh(const std::string& path, const std::string& report_path, const verify::VerifyOptions& opt) {
   io::MshImport in;
-  try {
-    in = io::read_msh(path);
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "bguard verify: %s\n", e.what());
-    return kExitIo;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bguard verify: invalid input: %s\n", e.what());
-    return kExitInvalidInput;
-  }
+  if (const auto code = exit_on_file_errors("bguard verify", [&] { in = io::read_msh(path); }, "invalid input: "))
+    return *code;
   const Mesh<Rational>& mesh = in.mesh;
   const verify::VerifyReport rep = verify::verify_regularity(mesh, opt, "not applicable: " + kNoCurves);
   std::map<int, std::size_t> orders;

@@ -248,12 +248,7 @@ ImportResult import_font_glyph(const std::string& path, const std::string& glyph
   oo.as = as;
   oo.run_input_checks = run_input_checks;
   ImportResult r = outline_to_curves(shapes, path, oo);
-  for (const auto& [kind, e] : notes.kinds) {
-    auto& dst = r.notes.kinds[kind];
-    if (dst.count == 0) dst.first = e.first;
-    dst.count += e.count;
-    dst.warning = dst.warning || e.warning;
-  }
+  r.notes.merge(notes);
   return r;
 }
 

@@ -920,24 +920,7 @@ InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOp
     cx.cd.resize(N);
 
     // Exact restricted curves.
-    for (long i = 0; i < N; ++i) {
-      const InputCurve& in = set.curves[i];
-      CurveData& c = cx.cd[i];
-      c.rational = !in.is_polynomial();
-      const bool full = in.t_start == 0 && in.t_end == 1;
-      if (!c.rational) {
-        c.e = full ? Poly<Q>(in.poles) : restrict_to(Poly<Q>(in.poles), in.t_start, in.t_end);
-      } else {
-        Poly<Q> xy, w;
-        for (std::size_t k = 0; k < in.poles.size(); ++k) {
-          xy.push_back(in.weights[k] * in.poles[k]);
-          w.push_back({in.weights[k], Q(0)});
-        }
-        c.hxy = full ? xy : restrict_to(xy, in.t_start, in.t_end);
-        c.hw = full ? w : restrict_to(w, in.t_start, in.t_end);
-        c.e = euclid(c.hxy, c.hw);
-      }
-    }
+    for (long i = 0; i < N; ++i) cx.cd[i] = curve_data(set.curves[i]);
 
     // (a) regularity.
     for (long i = 0; i < N; ++i) check_regular(cx, int(i));

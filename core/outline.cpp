@@ -20,6 +20,15 @@ void ImportNotes::add(const std::string& kind, const std::string& where, bool wa
   e.warning = e.warning || warning;
 }
 
+void ImportNotes::merge(const ImportNotes& other) {
+  for (const auto& [kind, e] : other.kinds) {
+    Entry& dst = kinds[kind];
+    if (dst.count == 0) dst.first = e.first;
+    dst.count += e.count;
+    dst.warning = dst.warning || e.warning;
+  }
+}
+
 bool ImportNotes::has_warnings() const {
   return std::any_of(kinds.begin(), kinds.end(), [](const auto& k) { return k.second.warning; });
 }

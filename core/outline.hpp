@@ -65,6 +65,8 @@ struct ImportNotes {
   };
   std::map<std::string, Entry> kinds;
   void add(const std::string& kind, const std::string& where, bool warning);
+  /// Adds every kind of `other` (counts summed; the first place kept if this had one).
+  void merge(const ImportNotes& other);
   bool has_warnings() const;
   /// One line per kind: "<count> x <kind> (first: <where>)", warnings first.
   std::vector<std::string> lines() const;

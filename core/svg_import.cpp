@@ -1032,12 +1032,7 @@ ImportResult import_svg(const std::string& path, const SvgOptions& opt, bool run
                                        std::string(opt.as == ImportAs::fill ? "filled region" : "curve") +
                                        (notes.kinds.empty() ? "" : " (" + notes.lines().front() + ")"));
   ImportResult r = outline_to_curves(shapes, path, oo);
-  for (const auto& [kind, e] : notes.kinds) {
-    auto& dst = r.notes.kinds[kind];
-    if (dst.count == 0) dst.first = e.first;
-    dst.count += e.count;
-    dst.warning = dst.warning || e.warning;
-  }
+  r.notes.merge(notes);
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include "core/curve_set.hpp"
 #include "core/errors.hpp"
 #include "core/mesh.hpp"
+#include "core/rational.hpp"
 #include "io/node_layout.hpp"
 
 namespace bguard::io {
@@ -98,6 +99,10 @@ CurvePiece iso_line(const Mesh<Rational>& m, std::size_t t, int f, const Rationa
 
 /// Physical group / cell data naming of a curve (docs/formats.md, "Export").
 std::string curve_group_name(std::int64_t curve, const CurveSet* curves);
+
+/// A coordinate as the exporters write it: shortest round-trip decimal, and
+/// 0 for -0 (gmsh and VTK readers need no sign of zero).
+inline std::string number_text(double v) { return double_to_string(v == 0 ? 0.0 : v); }
 
 /// Mesh bounding box of all control points (the map lies in their hull):
 /// lower-left, upper-right, as doubles.

@@ -29,7 +29,6 @@ struct Entity {
   }
 };
 
-std::string num(double v) { return double_to_string(v == 0 ? 0.0 : v); }  // no "-0"
 
 std::string quoted(const std::string& s) { return '"' + s + '"'; }
 
@@ -129,7 +128,7 @@ ExportSummary export_msh(const std::string& path, const Mesh<Rational>& m, const
 
     os << "$Entities\n0 " << curve_entities.size() << " 1 0\n";
     auto put_entity = [&](const Entity& e, const char* bounding) {
-      os << e.tag << ' ' << num(e.box[0]) << ' ' << num(e.box[1]) << " 0 " << num(e.box[2]) << ' ' << num(e.box[3])
+      os << e.tag << ' ' << number_text(e.box[0]) << ' ' << number_text(e.box[1]) << " 0 " << number_text(e.box[2]) << ' ' << number_text(e.box[3])
          << " 0 " << e.physical.size();
       for (int p : e.physical) os << ' ' << p;
       os << ' ' << bounding << '\n';
@@ -151,7 +150,7 @@ ExportSummary export_msh(const std::string& path, const Mesh<Rational>& m, const
       if (tag) os << "1 " << tag << " 0 " << ids.size() << '\n';
       else os << "2 " << kSurfaceTag << " 0 " << ids.size() << '\n';
       for (std::size_t g : ids) os << g + 1 << '\n';
-      for (std::size_t g : ids) os << num(xy[g].x) << ' ' << num(xy[g].y) << " 0\n";
+      for (std::size_t g : ids) os << number_text(xy[g].x) << ' ' << number_text(xy[g].y) << " 0\n";
       if (!os) throw IoError(path + ": write failed");
     }
     os << "$EndNodes\n";

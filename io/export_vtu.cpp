@@ -11,10 +11,6 @@
 
 namespace bguard::io {
 
-namespace {
-std::string num(double v) { return double_to_string(v == 0 ? 0.0 : v); }
-}  // namespace
-
 ExportSummary export_vtu(const std::string& path, const Mesh<Rational>& m, const ExportOptions& opt) {
   ExportSummary sum;
   sum.format = "vtu";
@@ -67,7 +63,7 @@ ExportSummary export_vtu(const std::string& path, const Mesh<Rational>& m, const
     if (!w.empty()) {
       os << "<PointData RationalWeights=\"RationalWeights\">\n"
             "<DataArray type=\"Float64\" Name=\"RationalWeights\" format=\"ascii\">\n";
-      for (double v : w) os << num(v) << '\n';
+      for (double v : w) os << number_text(v) << '\n';
       os << "</DataArray>\n</PointData>\n";
     }
     os << "<CellData HigherOrderDegrees=\"HigherOrderDegrees\">\n"
@@ -87,7 +83,7 @@ ExportSummary export_vtu(const std::string& path, const Mesh<Rational>& m, const
 
     os << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (const auto& p : xy) {
-      os << num(p.x) << ' ' << num(p.y) << " 0\n";
+      os << number_text(p.x) << ' ' << number_text(p.y) << " 0\n";
       if (!os) throw IoError(path + ": write failed");
     }
     os << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";

@@ -74,4 +74,10 @@ bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockVa
   return ok;
 }
 
+bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats) {
+  for (std::size_t t = 0; t < m.triangles(); ++t)
+    if (!certify_element(m, t, values, stats)) return false;
+  return true;
+}
+
 }  // namespace bguard::opt

@@ -38,4 +38,8 @@ class EnclosureCache;
 bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockValues& values, CertifyStats& stats,
                      double* lower_bound = nullptr, const EnclosureCache* cache = nullptr);
 
+/// True iff every triangle of the state `values` is certified regular
+/// (a solver's final state, certified as a whole before it is kept).
+bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats);
+
 }  // namespace bguard::opt

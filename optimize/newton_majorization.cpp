@@ -257,12 +257,7 @@ GeometricStats optimize_geometry_newton(MeshModel& model, const GeometricOptions
   for (std::size_t b = 0; b < model.blocks().size(); ++b)
     std::copy(x.begin() + long(offset[b]), x.begin() + long(offset[b + 1]), model.blocks()[b].value.begin());
   // Certify the final state as a whole (every accepted candidate was).
-  const auto values = model.current();
-  for (std::size_t t = 0; t < model.triangles(); ++t)
-    if (!certify_element(model, t, values, st.certify)) {
-      st.reverted = true;
-      break;
-    }
+  st.reverted = !certify_all(model, model.current(), st.certify);
   if (st.reverted)
     for (std::size_t b = 0; b < model.blocks().size(); ++b) model.blocks()[b].value = model.blocks()[b].initial;
   st.objective_after = objective(x, false);
