@@ -1,10 +1,12 @@
-// Every backend test runs on every backend (GoogleTest typed tests).
+// Every backend test runs on every backend, and every construction test on
+// every construction x backend (GoogleTest typed tests).
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include "backends/exact_backend.hpp"
 #include "backends/float_backend.hpp"
+#include "backends/variant.hpp"
 #include "core/bezier.hpp"
 
 namespace bguard::test {
@@ -14,6 +16,30 @@ using AllBackends = ::testing::Types<ExactBackend, FloatBackend>;
 struct BackendName {
   template <class B>
   static std::string GetName(int) { return B::name; }
+};
+
+/// One construction on one backend, as a typed-test parameter.
+template <class B, ConstructionId C>
+struct Variant_ {
+  using Backend = B;
+  static constexpr ConstructionId construction = C;
+};
+
+/// Every construction on every backend.
+using AllVariants = ::testing::Types<Variant_<ExactBackend, ConstructionId::bg>, Variant_<FloatBackend, ConstructionId::bg>,
+                                     Variant_<ExactBackend, ConstructionId::rbg>, Variant_<FloatBackend, ConstructionId::rbg>,
+                                     Variant_<ExactBackend, ConstructionId::rbg_conepair>,
+                                     Variant_<FloatBackend, ConstructionId::rbg_conepair>,
+                                     Variant_<ExactBackend, ConstructionId::rbg_visibility>,
+                                     Variant_<FloatBackend, ConstructionId::rbg_visibility>>;
+struct VariantName {
+  template <class T>
+  static std::string GetName(int) {
+    std::string s = std::string(to_string(T::construction)) + "_" + T::Backend::name;
+    for (char& ch : s)
+      if (ch == '-') ch = '_';
+    return s;
+  }
 };
 
 /// Points from exact rationals (nearest double for the float backend).

@@ -15,27 +15,6 @@
 namespace bguard::test {
 namespace {
 
-template <class B, ConstructionId C>
-struct Variant_ {
-  using Backend = B;
-  static constexpr ConstructionId construction = C;
-};
-using AllVariants = ::testing::Types<Variant_<ExactBackend, ConstructionId::bg>, Variant_<FloatBackend, ConstructionId::bg>,
-                                     Variant_<ExactBackend, ConstructionId::rbg>, Variant_<FloatBackend, ConstructionId::rbg>,
-                                     Variant_<ExactBackend, ConstructionId::rbg_conepair>,
-                                     Variant_<FloatBackend, ConstructionId::rbg_conepair>,
-                                     Variant_<ExactBackend, ConstructionId::rbg_visibility>,
-                                     Variant_<FloatBackend, ConstructionId::rbg_visibility>>;
-struct VariantName {
-  template <class T>
-  static std::string GetName(int) {
-    std::string s = std::string(to_string(T::construction)) + "_" + T::Backend::name;
-    for (char& ch : s)
-      if (ch == '-') ch = '_';
-    return s;
-  }
-};
-
 template <class T>
 class FloatCertifiedTest : public ::testing::Test {};
 TYPED_TEST_SUITE(FloatCertifiedTest, AllVariants, VariantName);
