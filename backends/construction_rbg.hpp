@@ -56,6 +56,9 @@ namespace bguard {
 
 namespace rbg {
 
+/// The exact backend's numbers (core/inline_rational.hpp).
+using ExactQ = ExactBackend::FT;
+
 /// A closed half-plane cross(u, x - a) >= 0.
 template <class FT>
 struct HalfPlane {
@@ -162,11 +165,11 @@ inline int vector_cone_filtered(const std::vector<exact_iv::IvVec>& v) {
 /// and w in the side's order (reversed: the piece's, read backwards): the
 /// same cones decided on enclosures of the points, the auxiliary points and
 /// the control vectors, exactly where these do not decide.
-inline bool guardable_side_exact(const Poly<Rational>& c, const std::vector<Rational>& w, bool reversed,
+inline bool guardable_side_exact(const Poly<ExactQ>& c, const std::vector<ExactQ>& w, bool reversed,
                                  OPoint choice) {
   using namespace exact_iv;
   const std::size_t m = c.size();
-  auto at = [&](std::size_t i) -> const Vec2<Rational>& { return c[reversed ? m - 1 - i : i]; };
+  auto at = [&](std::size_t i) -> const Vec2<ExactQ>& { return c[reversed ? m - 1 - i : i]; };
   auto weight_one = [&](std::size_t i) { return w.empty() || w[reversed ? m - 1 - i : i] == 1; };
   std::vector<IvVec> P(m), A(m), v(m - 1), av(m - 1), all;
   for (std::size_t i = 0; i < m; ++i) P[i] = enclose(at(i));
@@ -201,8 +204,8 @@ inline bool guardable_side_exact(const Poly<Rational>& c, const std::vector<Rati
   const int r3 = r2 < 0 ? -1 : vector_cone_filtered(all);
   if (r3 >= 0) return r3 == 1;
   // Undecided: the exact frame.
-  Poly<Rational> pc(m);
-  std::vector<Rational> wc;
+  Poly<ExactQ> pc(m);
+  std::vector<ExactQ> wc;
   for (std::size_t i = 0; i < m; ++i) pc[i] = at(i);
   if (!w.empty())
     for (std::size_t i = 0; i < m; ++i) wc.push_back(w[reversed ? m - 1 - i : i]);
@@ -344,10 +347,10 @@ std::optional<Vec2<typename K::FT>> tip_base(const std::vector<HalfPlane<typenam
 /// enclosed in intervals and constructed exactly only where the intervals do
 /// not decide (and for the result). A vertex lies exactly on its own two
 /// boundary lines, so only the other half-planes are tested.
-inline std::optional<Vec2<Rational>> lowest_point_filtered(const std::vector<HalfPlane<Rational>>& hs,
-                                                           const Vec2<Rational>& up) {
+inline std::optional<Vec2<ExactQ>> lowest_point_filtered(const std::vector<HalfPlane<ExactQ>>& hs,
+                                                           const Vec2<ExactQ>& up) {
   using namespace exact_iv;
-  using V = Vec2<Rational>;
+  using V = Vec2<ExactQ>;
   const std::size_t m = hs.size();
   std::vector<IvVec> U(m), A(m);
   for (std::size_t k = 0; k < m; ++k) U[k] = enclose(hs[k].u), A[k] = enclose(hs[k].a);
@@ -356,13 +359,13 @@ inline std::optional<Vec2<Rational>> lowest_point_filtered(const std::vector<Hal
     std::size_t i, j;
     Iv h;                    // up . x, enclosed
     std::optional<V> x;      // exact, when constructed
-    std::optional<Rational> hx;
+    std::optional<ExactQ> hx;
   };
   auto exact_x = [&](Vertex& v) -> const V& {
     if (!v.x) v.x = *intersect_lines<ExactBackend>(hs[v.i].a, hs[v.i].u, hs[v.j].a, hs[v.j].u);
     return *v.x;
   };
-  auto exact_h = [&](Vertex& v) -> const Rational& {
+  auto exact_h = [&](Vertex& v) -> const ExactQ& {
     if (!v.hx) v.hx = dot(up, exact_x(v));
     return *v.hx;
   };
@@ -407,11 +410,11 @@ inline std::optional<Vec2<Rational>> lowest_point_filtered(const std::vector<Hal
 /// as that line's crossing with the binding half-plane's boundary (when d is
 /// perpendicular to `up`, as for the side frame's axis and normal, the line
 /// through b in direction `up` of lowest_point_on_line() is the slab line).
-inline std::optional<Vec2<Rational>> tip_base_filtered(const std::vector<HalfPlane<Rational>>& hs,
-                                                       const Poly<Rational>& c, const Vec2<Rational>& d,
-                                                       const Vec2<Rational>& up) {
+inline std::optional<Vec2<ExactQ>> tip_base_filtered(const std::vector<HalfPlane<ExactQ>>& hs,
+                                                       const Poly<ExactQ>& c, const Vec2<ExactQ>& d,
+                                                       const Vec2<ExactQ>& up) {
   using namespace exact_iv;
-  using V = Vec2<Rational>;
+  using V = Vec2<ExactQ>;
   const auto x = lowest_point_filtered(hs, up);
   if (!x) return std::nullopt;
   const std::size_t n = c.size() - 1;
@@ -423,16 +426,16 @@ inline std::optional<Vec2<Rational>> tip_base_filtered(const std::vector<HalfPla
     below = certain_order(level, dot(D, enclose(c[0]) + enclose(c[1])) / 2);
     above = certain_order(level, dot(D, enclose(c[n - 1]) + enclose(c[n])) / 2);
   }
-  std::optional<Rational> level_e;
-  auto level = [&]() -> const Rational& {
+  std::optional<ExactQ> level_e;
+  auto level = [&]() -> const ExactQ& {
     if (!level_e) level_e = dot(d, *x);
     return *level_e;
   };
-  auto slab = [&](std::size_t a) { return Rational(dot(d, c[a] + c[a + 1]) / 2); };
+  auto slab = [&](std::size_t a) { return ExactQ(dot(d, c[a] + c[a + 1]) / 2); };
   if (below == 0) below = cmp(level(), slab(0)) < 0 ? -1 : 1;
   if (below > 0 && above == 0) above = cmp(level(), slab(n - 1)) > 0 ? 1 : -1;
   if (below > 0 && above <= 0) return x;
-  const Rational to = slab(below < 0 ? 0 : n - 1);
+  const ExactQ to = slab(below < 0 ? 0 : n - 1);
   if (sgn(dot(d, up)) != 0) return lowest_point_on_line(hs, up, *x + ((to - level()) / dot(d, d)) * d);
   // On the slab line {d.y = to}: y_h = a + r u with r = (to - d.a) / (d.u) for each
   // half-plane h = (u, a); the binding one is the highest in `up`.
@@ -483,7 +486,7 @@ std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<type
   for (const auto& v : c) ce.push_back(L::of(v));
   const auto x = tip_base<L>(e, ce, L::of(d), L::of(up));
   if (!x) return std::nullopt;
-  if constexpr (std::is_same_v<B, ExactBackend>) return Vec2<Rational>{L::exact(x->x), L::exact(x->y)};
+  if constexpr (std::is_same_v<B, ExactBackend>) return Vec2<ExactQ>{L::exact(x->x), L::exact(x->y)};
   else return Vec2<typename B::FT>{typename B::FT(L::approx(x->x)), typename B::FT(L::approx(x->y))};
 }
 
@@ -500,18 +503,18 @@ std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<type
 /// the cones, and q_{n-1} follows q_0 along d (the slab lies strictly
 /// between p_0 and p_n along d); place_sec33_exact() still checks each and
 /// falls back to the formula's tip if one fails.
-inline std::optional<Vec2<Rational>> short_tip(const std::vector<HalfPlane<Rational>>& hs, const Poly<Rational>& c,
-                                               const Vec2<Rational>& d, const Vec2<Rational>& nn,
-                                               const Vec2<Rational>& low, const Rational& raise,
-                                               const Vec2<Rational>& formula) {
+inline std::optional<Vec2<ExactQ>> short_tip(const std::vector<HalfPlane<ExactQ>>& hs, const Poly<ExactQ>& c,
+                                               const Vec2<ExactQ>& d, const Vec2<ExactQ>& nn,
+                                               const Vec2<ExactQ>& low, const ExactQ& raise,
+                                               const Vec2<ExactQ>& formula) {
   using namespace short_choice;
   const double lx = to_double(low.x), ly = to_double(low.y), nx = to_double(nn.x), ny = to_double(nn.y);
   const double rs = to_double(raise);
   const double tx = lx + (127.0 / 128) * rs * nx, ty = ly + (127.0 / 128) * rs * ny;  // the lowered tip
   const double fx = lx + rs * nx, fy = ly + rs * ny;
   auto dist = [&](double ax, double ay, double ux, double uy) { return distance_to_line(tx, ty, ax, ay, ux, uy); };
-  const Vec2<Rational>& p0 = c.front();
-  const Vec2<Rational>& pn = c.back();
+  const Vec2<ExactQ>& p0 = c.front();
+  const Vec2<ExactQ>& pn = c.back();
   const double p0x = to_double(p0.x), p0y = to_double(p0.y), pnx = to_double(pn.x), pny = to_double(pn.y);
   const double dx = to_double(d.x), dy = to_double(d.y);
   double r = std::min({dist(p0x, p0y, fx - p0x, fy - p0y), dist(pnx, pny, fx - pnx, fy - pny), dist(p0x, p0y, dx, dy),
@@ -519,15 +522,15 @@ inline std::optional<Vec2<Rational>> short_tip(const std::vector<HalfPlane<Ratio
   for (const auto& h : hs) r = std::min(r, dist(to_double(h.a.x), to_double(h.a.y), to_double(h.u.x), to_double(h.u.y)));
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(tx) || !std::isfinite(ty)) return std::nullopt;
-  Vec2<Rational> t = grid_point(tx, ty, *k);
+  Vec2<ExactQ> t = convert<ExactQ>(grid_point(tx, ty, *k));
   if (bits(t) >= bits(formula)) return std::nullopt;
   for (const auto& h : hs)  // strictly inside R: cross(u, t - a) > 0
     if (ExactBackend::sign_cross_diff(t, h.a, h.u) >= 0) return std::nullopt;
-  for (const Vec2<Rational>* e : {&p0, &pn})
+  for (const Vec2<ExactQ>* e : {&p0, &pn})
     if (ExactBackend::sign_dot(nn, t - *e) <= 0) return std::nullopt;
   const std::size_t n = c.size() - 1;
-  const Rational level = dot(d, t);
-  if (cmp(level, Rational(dot(d, c[0] + c[1]) / 2)) < 0 || cmp(level, Rational(dot(d, c[n - 1] + c[n]) / 2)) > 0)
+  const ExactQ level = dot(d, t);
+  if (cmp(level, ExactQ(dot(d, c[0] + c[1]) / 2)) < 0 || cmp(level, ExactQ(dot(d, c[n - 1] + c[n]) / 2)) > 0)
     return std::nullopt;
   return t;
 }
@@ -646,10 +649,10 @@ bool satisfies_rbg_premise(const Vec2<typename B::FT>* net, const typename B::FT
 /// stored as p_{i, n-m} (x_{0,0} = o, x_{i,n-1} = q_i, x_{m,m} = h_m). It
 /// fails exactly where complete_curved_net() does: when K_i is parallel to
 /// p_n o or to d (n >= 3), which the placement's own checks already exclude.
-inline bool sec33_net_exact(const Poly<Rational>& c, const Vec2<Rational>& o, const Vec2<Rational>& d,
-                            const std::vector<Vec2<Rational>>& q, bool q_complete, Vec2<Rational>* net) {
+inline bool sec33_net_exact(const Poly<ExactQ>& c, const Vec2<ExactQ>& o, const Vec2<ExactQ>& d,
+                            const std::vector<Vec2<ExactQ>>& q, bool q_complete, Vec2<ExactQ>* net) {
   const int n = int(c.size()) - 1;
-  auto put = [&](int i, int j, const Vec2<Rational>& v) { net[bernstein_index(n, n - i - j, i)] = v; };
+  auto put = [&](int i, int j, const Vec2<ExactQ>& v) { net[bernstein_index(n, n - i - j, i)] = v; };
   for (int i = 0; i <= n; ++i) put(i, 0, c[i]);
   if (n == 1) {
     put(0, 1, o);
@@ -659,23 +662,25 @@ inline bool sec33_net_exact(const Poly<Rational>& c, const Vec2<Rational>& o, co
   if (n >= 3 && (ExactBackend::orientation(o, c.front(), c.back()) == 0 ||
                  ExactBackend::sign_cross_diff(o, c.front(), d) == 0))
     return false;
-  const Vec2<Rational>& q0 = q.front();
-  const Vec2<Rational>& ql = q.back();
-  const PointCombination comb(&ql, &q0, &o);
-  const unsigned long k = static_cast<unsigned long>(n - 1);
+  const Vec2<ExactQ>& q0 = q.front();
+  const Vec2<ExactQ>& ql = q.back();
+  const long k = n - 1;
   put(0, n, o);
-  // The points to build (i, m) and their coefficients, then all at once.
+  // The points to build (i, m) and their coefficients (ql, q0, o) / k.
   std::vector<std::pair<int, int>> at;
-  std::vector<std::array<unsigned long, 3>> coef;
+  std::vector<std::array<long, 3>> coef;
   for (int i = 0; i < n; ++i) {
     if (q_complete || i == 0 || i == n - 1) put(i, 1, q[std::size_t(i)]);
-    else at.push_back({i, n - 1}), coef.push_back({static_cast<unsigned long>(i), k - static_cast<unsigned long>(i), 0});  // q_i, as place_sec33_exact()
+    else at.push_back({i, n - 1}), coef.push_back({i, k - i, 0});  // q_i, as place_sec33_exact()
   }
   for (int m = 1; m < n - 1; ++m)
-    for (int i = 0; i <= m; ++i)
-      at.push_back({i, m}), coef.push_back({static_cast<unsigned long>(i), static_cast<unsigned long>(m - i), k - static_cast<unsigned long>(m)});
-  std::vector<Vec2<Rational>> x(coef.size());
-  comb.many(coef.data(), coef.size(), k, x.data());
+    for (int i = 0; i <= m; ++i) at.push_back({i, m}), coef.push_back({i, m - i, k - m});
+  std::vector<Vec2<ExactQ>> x(coef.size());
+  const ExactQ fk(k);
+  for (std::size_t t = 0; t < coef.size(); ++t) {
+    const ExactQ a(coef[t][0]), b(coef[t][1]), e(coef[t][2]);
+    x[t] = {(a * ql.x + b * q0.x + e * o.x) / fk, (a * ql.y + b * q0.y + e * o.y) / fk};
+  }
   for (std::size_t t = 0; t < at.size(); ++t) put(at[t].first, n - at[t].second, x[t]);
   return true;
 }
@@ -982,39 +987,14 @@ struct RbgConstruction {
       if (sg == 2) sg = sgn(dot(nn, pl.tip - *e));
       if (sg <= 0) return std::nullopt;
     }
-    // q = e + t (tip - e), t = (level - n.e) / n.(tip - e), in integers with
-    // one gcd per coordinate: with tip - e = (X / (G x), Y / (G y)) (G the
-    // gcd of the two denominators) and W = n.x X y + n.y Y x (so that
-    // n.(tip - e) = W / (G x y)), t (tip - e) = (R X y / W, R Y x / W) with
-    // R = level - n.e. The height n.(tip - p_0) is W / (G x y) of p_0's side.
+    // q = e + t (tip - e), t = (level - n.e) / n.(tip - e); the height
+    // n.(tip - p_0) is that denominator of p_0's side.
     auto on_side = [&](const V& e, FT* height) {
       const V delta = pl.tip - e;
-      mpz_class g, xd, yd;
-      mpz_gcd(g.get_mpz_t(), delta.x.get_den_mpz_t(), delta.y.get_den_mpz_t());
-      mpz_divexact(xd.get_mpz_t(), delta.x.get_den_mpz_t(), g.get_mpz_t());
-      mpz_divexact(yd.get_mpz_t(), delta.y.get_den_mpz_t(), g.get_mpz_t());
-      const FT wq = nn.x * FT(delta.x.get_num() * yd) + nn.y * FT(delta.y.get_num() * xd);
-      const FT r = *level - dot(nn, e);
-      auto part = [&](const mpz_class& num, const mpz_class& other) {
-        FT v;
-        mpz_ptr vn = mpq_numref(v.get_mpq_t());
-        mpz_ptr vd = mpq_denref(v.get_mpq_t());
-        mpz_mul(vn, r.get_num_mpz_t(), num.get_mpz_t());
-        mpz_mul(vn, vn, other.get_mpz_t());
-        mpz_mul(vn, vn, wq.get_den_mpz_t());
-        mpz_mul(vd, r.get_den_mpz_t(), wq.get_num_mpz_t());
-        v.canonicalize();  // wq > 0 (den > 0 above): the denominator is positive
-        return v;
-      };
-      if (height) {
-        FT& h = *height;
-        mpz_set(mpq_numref(h.get_mpq_t()), wq.get_num_mpz_t());
-        mpz_mul(mpq_denref(h.get_mpq_t()), wq.get_den_mpz_t(), g.get_mpz_t());
-        mpz_mul(mpq_denref(h.get_mpq_t()), mpq_denref(h.get_mpq_t()), xd.get_mpz_t());
-        mpz_mul(mpq_denref(h.get_mpq_t()), mpq_denref(h.get_mpq_t()), yd.get_mpz_t());
-        h.canonicalize();
-      }
-      return V(FT(e.x + part(delta.x.get_num(), yd)), FT(e.y + part(delta.y.get_num(), xd)));
+      const FT nd = dot(nn, delta);
+      const FT t = (*level - dot(nn, e)) / nd;
+      if (height) *height = nd;
+      return V(FT(e.x + t * delta.x), FT(e.y + t * delta.y));
     };
     pl.q.resize(std::size_t(n));
     V& q0 = pl.q.front();
@@ -1031,11 +1011,12 @@ struct RbgConstruction {
     if (sg == 2) sg = sgn(dot(d, ql - q0));
     if (sg <= 0) return std::nullopt;
     if (n > 2 && full_q) {
-      const PointCombination comb(&ql, &q0);
-      const unsigned long k = static_cast<unsigned long>(n - 1);
-      std::vector<std::array<unsigned long, 3>> coef;
-      for (unsigned long i = 1; i < k; ++i) coef.push_back({i, k - i, 0});
-      comb.many(coef.data(), coef.size(), k, pl.q.data() + 1);
+      // q_i = (i q_{n-1} + (n-1-i) q_0) / (n-1) (Sec. 3.3: evenly along L).
+      const FT k(n - 1);
+      for (int i = 1; i < n - 1; ++i) {
+        const FT a(i), b(n - 1 - i);
+        pl.q[std::size_t(i)] = V(FT((a * ql.x + b * q0.x) / k), FT((a * ql.y + b * q0.y) / k));
+      }
     }
     pl.q_complete = full_q || n <= 2;
     return pl;

@@ -72,7 +72,7 @@ std::string exact_curved_element(const Piece<FloatBackend>& p, int side, const C
   e.depth = p.depth;
   e.s0 = p.s0;
   e.s1 = p.s1;
-  e.c = convert_poly<Rational>(p.c);
+  e.c = convert_poly<E::FT>(p.c);
   for (double w : p.w) e.w.push_back(rational_from_double(w));
   e.guard_left = p.guard_left;
   e.guard_right = p.guard_right;
@@ -80,7 +80,7 @@ std::string exact_curved_element(const Piece<FloatBackend>& p, int side, const C
   ConstructionContext<E> ectx;
   ectx.mu = rational_from_double(ctx.mu);
   ectx.o_point = ctx.o_point;
-  const Vec2<Rational> tip = convert<Rational>(p.tip[std::size_t(side)]);
+  const Vec2<E::FT> tip = convert<E::FT>(p.tip[std::size_t(side)]);
   Vec2<double> o{};
   if constexpr (C::id == ConstructionId::bg) {
     // Sec. 3.3.1 in exact numbers: the exact axis of the piece's doubles, the double tip.
@@ -98,28 +98,28 @@ std::string exact_curved_element(const Piece<FloatBackend>& p, int side, const C
   } else {
     const auto& kept = p.placement[std::size_t(side)];
     if (!kept) return "has no placement kept from step (1) or (2) to construct exactly";
-    SidePlacement<Rational> pl;
+    SidePlacement<E::FT> pl;
     pl.tip = tip;
-    for (const auto& q : kept->q) pl.q.push_back(convert<Rational>(q));
-    if (kept->rows) pl.rows = convert<Rational>(*kept->rows);
+    for (const auto& q : kept->q) pl.q.push_back(convert<E::FT>(q));
+    if (kept->rows) pl.rows = convert<E::FT>(*kept->rows);
     pl.sec33 = false;  // completed by the line intersections of Theorem 1 (conditions 4, 5)
     pl.q_complete = true;
-    pl.d = convert<Rational>(kept->d);
-    pl.o = convert<Rational>(kept->o);
+    pl.d = convert<E::FT>(kept->d);
+    pl.o = convert<E::FT>(kept->o);
     pl.mu = ectx.mu;
     pl.o_point = int(ctx.o_point);
     e.placement[std::size_t(side)] = std::move(pl);
     o = kept->o;
   }
   const std::size_t m = triangle_point_count(n);
-  std::vector<Vec2<Rational>> en(m);
-  std::vector<Rational> ew(m, Rational(1));
+  std::vector<Vec2<E::FT>> en(m);
+  std::vector<E::FT> ew(m, E::FT(1));
   if (std::string why = Ce::element(e, side, ectx, en.data(), ew.data(), false); !why.empty())
     return "constructed exactly from its doubles, " + why;
   std::vector<double> w(m, 1.0);
   for (std::size_t k = 0; k < m; ++k) {
     net[k] = convert<double>(en[k]);
-    w[k] = nearest_double(ew[k]);
+    w[k] = ew[k].nearest();
   }
   if (weights) std::copy(w.begin(), w.end(), weights);
   if constexpr (C::id == ConstructionId::bg) {
@@ -127,7 +127,7 @@ std::string exact_curved_element(const Piece<FloatBackend>& p, int side, const C
     // The paper's second row can be unrepresentable in doubles (its gaps
     // halve along L, curved_element.hpp): the same construction with the
     // gaps shared evenly, exactly, rounded.
-    std::vector<Vec2<Rational>> spread(m);
+    std::vector<Vec2<E::FT>> spread(m);
     const SideGuard<E>& g = side == 0 ? e.left : e.right;
     if (curved_element_net<E>(side == 0 ? e.c : reversed(e.c), g, spread.data(), true)) {
       std::vector<Vec2<double>> rounded(m);

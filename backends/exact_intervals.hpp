@@ -26,8 +26,8 @@ struct IvVec {
   Iv x, y;
 };
 
-inline Iv enclose(const Rational& q) { return Iv(ExactBackend::to_interval(q)); }
-inline IvVec enclose(const Vec2<Rational>& p) { return {enclose(p.x), enclose(p.y)}; }
+inline Iv enclose(const ExactBackend::FT& q) { return Iv(ExactBackend::to_interval(q)); }
+inline IvVec enclose(const Vec2<ExactBackend::FT>& p) { return {enclose(p.x), enclose(p.y)}; }
 
 inline IvVec operator+(const IvVec& a, const IvVec& b) { return {a.x + b.x, a.y + b.y}; }
 inline IvVec operator-(const IvVec& a, const IvVec& b) { return {a.x - b.x, a.y - b.y}; }

@@ -44,6 +44,17 @@ int det_certificate(const Vec2<Rational>* net, const Rational* weights, int n, s
   return det_certificate_of(m, where);
 }
 
+int det_certificate(const Vec2<InlineRational>* net, const InlineRational* weights, int n, std::string& where) {
+  Mesh<Rational> m;
+  m.degree = n;
+  const std::size_t per = triangle_point_count(n);
+  m.triangles.push_back({0, 1, 2});
+  for (std::size_t k = 0; k < per; ++k) m.control_points.push_back(convert<Rational>(net[k]));
+  if (weights)
+    for (std::size_t k = 0; k < per; ++k) m.weights.push_back(weights[k].rational());
+  return det_certificate_of(m, where);
+}
+
 namespace {
 int det_certificate_of(Mesh<Rational>& m, std::string& where) {
   verify::JacobianBoundOptions opt;

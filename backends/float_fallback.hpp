@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/inline_rational.hpp"
 #include "core/rational.hpp"
 #include "core/vec2.hpp"
 
@@ -74,6 +75,8 @@ int det_certificate(const Vec2<double>* net, const double* weights, int n, std::
 constexpr int kMaxCertifiedDegree = 24;
 /// The same for an exact net.
 int det_certificate(const Vec2<Rational>* net, const Rational* weights, int n, std::string& where);
+/// The same for the exact backend's numbers (converted to the mesh's rationals).
+int det_certificate(const Vec2<InlineRational>* net, const InlineRational* weights, int n, std::string& where);
 
 }  // namespace float_fallback
 }  // namespace bguard

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <CGAL/gmpxx.h>
 
+#include "core/inline_rational.hpp"
 #include "core/rational.hpp"
 #include "core/vec2.hpp"
 
@@ -41,6 +42,8 @@ struct LazyNumbers {
 
   static FT of(const Rational& q) { return FT(q); }
   static FT of(double d) { return FT(d); }  // exact: a double is a rational
+  static FT of(const InlineRational& q) { return FT(q.rational()); }
+  static Vec2<FT> of(const Vec2<InlineRational>& v) { return {of(v.x), of(v.y)}; }
   static Vec2<FT> of(const Vec2<Rational>& v) { return {of(v.x), of(v.y)}; }
   static Vec2<FT> of(const Vec2<double>& v) { return {of(v.x), of(v.y)}; }
 

@@ -211,8 +211,9 @@ void set_envelope(Piece<B>& p) {
 /// strictly below o: with p_{n-1} = p_n - l s^+ - k s^- inside the triangle,
 /// k <= b where x = p_n - b s^-, while o - p_n has -s^- coefficient
 /// b + (o's b) > k. (Envelope convexity is checked by the caller.)
-inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, const Rational& mu,
-                        const Rational& w_hat) {
+inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>& c, const ExactBackend::FT& mu,
+                        const ExactBackend::FT& w_hat) {
+  using Q = ExactBackend::FT;
   using namespace short_choice;
   const double p0x = to_double(c.front().x), p0y = to_double(c.front().y), pnx = to_double(c.back().x),
                pny = to_double(c.back().y);
@@ -227,7 +228,7 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, con
                              dist(p0x, p0y, ox - p0x, oy - p0y), dist(pnx, pny, ox - pnx, oy - pny)});
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(sx) || !std::isfinite(sy)) return false;
-  Vec2<Rational> o = grid_point(sx, sy, *k);
+  Vec2<Q> o = convert<Q>(grid_point(sx, sy, *k));
   // Strictly in W: cross(s^+, o - x) > 0 and cross(s^-, o - x) > 0.
   if (ExactBackend::sign_cross_diff(o, g.x, g.axis.s_plus) >= 0 ||
       ExactBackend::sign_cross_diff(o, g.x, g.axis.s_minus) >= 0)
@@ -235,7 +236,7 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<Rational>& c, con
   // Short input (integers, small fractions) can make the formula's point
   // shorter than the grid's: then it is kept.
   if (bits(g.x) < bits(o)) {
-    Vec2<Rational> f = paper_guard_point<ExactBackend>(g, c, mu, w_hat);
+    Vec2<Q> f = paper_guard_point<ExactBackend>(g, c, mu, w_hat);
     if (bits(f) <= bits(o)) o = std::move(f);
   }
   g.o = std::move(o);
@@ -276,7 +277,7 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
   rax.s_plus = -ax->s_plus;
   rax.d = -ax->d;
   rax.n = -ax->n;
-  constexpr bool exact = std::is_same_v<FT, Rational>;
+  constexpr bool exact = is_exact_number_v<FT>;
   p.left = left_guard<B>(p.c, *ax, mu, p.w_hat, !exact || !short_choices);
   p.right = left_guard<B>(rc, rax, mu, p.w_hat, !exact || !short_choices);
   if constexpr (exact) if (short_choices) {
@@ -315,7 +316,7 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
       ++fallback_stats().guards;
       // The same guards from the same doubles in exact numbers (Sec. 3.2), rounded to nearest.
       using E = ExactBackend;
-      const Poly<Rational> ce = convert_poly<Rational>(p.c);
+      const Poly<E::FT> ce = convert_poly<E::FT>(p.c);
       const auto eax = curve_axis<E>(ce);
       if (!eax) {
         if (why) *why = "the piece is not guardable in exact numbers";
@@ -326,7 +327,7 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
       erax.s_plus = -eax->s_plus;
       erax.d = -eax->d;
       erax.n = -eax->n;
-      const Rational emu = rational_from_double(mu), ew = rational_from_double(p.w_hat);
+      const E::FT emu(mu), ew(p.w_hat);
       const SideGuard<E> el = left_guard<E>(ce, *eax, emu, ew), er = left_guard<E>(reversed(ce), erax, emu, ew);
       p.left.x = convert<double>(el.x);
       p.left.o = convert<double>(el.o);

@@ -50,6 +50,7 @@ template <Backend B, class C>
 class Mesher {
  public:
   using FT = typename B::FT;
+  using MFT = typename B::MeshFT;  // the finished mesh's numbers
   using V = Vec2<FT>;
 
   Mesher(const CurveSet& set, const PipelineOptions& opt) : set_(set), opt_(opt) {}
@@ -57,7 +58,7 @@ class Mesher {
   /// The pipeline as a list of named stages (BG Sec. 3.4 steps 1-5), each
   /// timed and counted as its own StageStats; a later stage (optimisation)
   /// appends itself here.
-  PipelineResult<FT> run() {
+  PipelineResult<MFT> run() {
     const auto t_all = Clock::now();
     predicate_stats() = {};
     res_.stats.input_curves = set_.curves.size();
@@ -171,7 +172,7 @@ class Mesher {
     ctx_.o_point = opt_.o_point;
     ctx_.short_choices = opt_.short_choices;
     self_check_ = opt_.self_check == SelfCheck::always ||
-                  (opt_.self_check == SelfCheck::automatic && !std::is_same_v<FT, Rational>);
+                  (opt_.self_check == SelfCheck::automatic && !is_exact_number_v<FT>);
     return true;
   }
 
@@ -307,12 +308,13 @@ class Mesher {
       if (B::compare(hi.y - lo.y, size) > 0) size = hi.y - lo.y;
       const FT margin = size / FT(10);
       rect_ = {V(FT(lo.x - margin), FT(lo.y - margin)), V(FT(hi.x + margin), FT(hi.y + margin))};
-      if constexpr (std::is_same_v<FT, Rational>) if (opt_.short_choices) {
+      if constexpr (is_exact_number_v<FT>) if (opt_.short_choices) {
         // Any rectangle strictly around the envelopes will do: the simplest
         // rationals between 5% and 10% margin (issue 10: short numbers).
         const FT half = margin / FT(2);
-        rect_ = {V(simplest_between(FT(rect_[0].x), FT(lo.x - half)), simplest_between(FT(rect_[0].y), FT(lo.y - half))),
-                 V(simplest_between(FT(hi.x + half), FT(rect_[1].x)), simplest_between(FT(hi.y + half), FT(rect_[1].y)))};
+        auto simplest = [](const FT& a, const FT& b) { return FT::simplest_between(a, b); };
+        rect_ = {V(simplest(rect_[0].x, FT(lo.x - half)), simplest(rect_[0].y, FT(lo.y - half))),
+                 V(simplest(FT(hi.x + half), rect_[1].x), simplest(FT(hi.y + half), rect_[1].y))};
       }
       const std::size_t c0 = vertex_id(rect_[0]), c1 = vertex_id(V(rect_[1].x, rect_[0].y)), c2 = vertex_id(rect_[1]),
                         c3 = vertex_id(V(rect_[0].x, rect_[1].y));
@@ -333,7 +335,7 @@ class Mesher {
       const V& b = vertices_[f[1]];
       const V& c = vertices_[f[2]];
       V m{FT((FT(a.x + b.x) + c.x) / FT(3)), FT((FT(a.y + b.y) + c.y) / FT(3))};
-      if constexpr (std::is_same_v<FT, Rational>) if (opt_.short_choices) m = short_split_point(a, b, c, std::move(m));
+      if constexpr (is_exact_number_v<FT>) if (opt_.short_choices) m = short_split_point(a, b, c, std::move(m));
       const std::size_t before = vertices_.size();
       const std::size_t mi = vertex_id(m);
       if (mi < before) return fail(Step::triangulate, "centroid of a split triangle coincides with a vertex (rounding)");
@@ -380,37 +382,14 @@ class Mesher {
     if (it == edge_points_.end()) {  // an edge between straight triangles: uniform (linear) points
       const V& a = vertices_[std::min(u, v)];
       const V& b = vertices_[std::max(u, v)];
-      if constexpr (std::is_same_v<FT, Rational>) {
-        if (short_denominators({&a, &b})) return edge_points_.emplace(key(u, v), linear_edge_sums(a, b, degree_)).first->second;
-        PointCombination ab(&a, &b);
-        it = edge_points_.emplace(key(u, v), linear_edge_exact(ab, a, b, degree_)).first;
-        if (degree_ >= 2) den_gcds_.emplace(key(u, v), std::array<mpz_class, 2>{ab.x().pair_gcd(0, 1), ab.y().pair_gcd(0, 1)});
-      } else {
-        it = edge_points_.emplace(key(u, v), linear_edge<B>(a, b, degree_)).first;
-      }
+      it = edge_points_.emplace(key(u, v), linear_edge<B>(a, b, degree_)).first;
     }
     return it->second;
   }
 
-  /// Exact: a straight element's interior points, with the gcds of its
-  /// corners' denominators that its linear edges found reused (the same
-  /// numbers as straight_element_interior(), exact_combination.hpp).
+  /// A straight element's interior points (straight_element.hpp).
   void straight_interior(const std::array<std::size_t, 3>& f, V* net) {
-    if constexpr (std::is_same_v<FT, Rational>) {
-      if (degree_ < 3) return;
-      if (short_denominators({&vertices_[f[0]], &vertices_[f[1]], &vertices_[f[2]]}))
-        return straight_element_interior_sums(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], degree_, net);
-      PointCombination abc(&vertices_[f[0]], &vertices_[f[1]], &vertices_[f[2]]);
-      for (unsigned i = 0; i < 3; ++i)
-        for (unsigned j = i + 1; j < 3; ++j)
-          if (auto it = den_gcds_.find(key(f[i], f[j])); it != den_gcds_.end()) {
-            abc.x().set_pair_gcd(i, j, it->second[0]);
-            abc.y().set_pair_gcd(i, j, it->second[1]);
-          }
-      straight_element_interior_exact(abc, degree_, net);
-    } else {
-      straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], degree_, net);
-    }
+    straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], degree_, net);
   }
 
   // --- step (4)
@@ -494,11 +473,20 @@ class Mesher {
   }
 
   void assemble() {
-    Mesh<FT>& mesh = res_.mesh;
+    Mesh<MFT>& mesh = res_.mesh;
     mesh.degree = degree_;
     mesh.domain = sides_.mode;
-    if (sides_.mode == DomainMode::bbox) mesh.rectangle = rect_;
-    mesh.vertices = std::move(vertices_);
+    // The backend's working numbers become the mesh's (B::to_mesh): the
+    // exact backend's inline rationals become GMP rationals here, once.
+    auto point = [](V& v) -> Vec2<MFT> {
+      if constexpr (std::is_same_v<MFT, FT>) return std::move(v);
+      else return {B::to_mesh(v.x), B::to_mesh(v.y)};
+    };
+    auto number = [](const FT& v) -> MFT { return B::to_mesh(v); };
+    if (sides_.mode == DomainMode::bbox) mesh.rectangle = {point(rect_[0]), point(rect_[1])};
+    mesh.vertices.reserve(vertices_.size());
+    for (V& v : vertices_) mesh.vertices.push_back(point(v));
+    vertices_.clear();
     const std::size_t m = triangle_point_count(degree_);
     mesh.triangles.reserve(guards_.size() + straight_.size());
     mesh.control_points.reserve((guards_.size() + straight_.size()) * m);
@@ -507,12 +495,9 @@ class Mesher {
       const Piece<B>& p = pieces_[gt.piece];
       mesh.triangles.push_back({std::int64_t(gt.a), std::int64_t(gt.b), std::int64_t(gt.o)});
       mesh.curved.push_back(1);
-      mesh.control_points.insert(mesh.control_points.end(),
-                                 std::make_move_iterator(curved_nets_.begin() + std::ptrdiff_t(g * m)),
-                                 std::make_move_iterator(curved_nets_.begin() + std::ptrdiff_t((g + 1) * m)));
+      for (std::size_t k = g * m; k < (g + 1) * m; ++k) mesh.control_points.push_back(point(curved_nets_[k]));
       if (rational_)
-        mesh.weights.insert(mesh.weights.end(), curved_weights_.begin() + std::ptrdiff_t(g * m),
-                            curved_weights_.begin() + std::ptrdiff_t((g + 1) * m));
+        for (std::size_t k = g * m; k < (g + 1) * m; ++k) mesh.weights.push_back(number(curved_weights_[k]));
       CurveEdge ce;
       ce.triangle = std::int64_t(g);
       ce.edge = 0;
@@ -525,22 +510,20 @@ class Mesher {
       const auto& f = straight_[s];
       mesh.triangles.push_back({std::int64_t(f[0]), std::int64_t(f[1]), std::int64_t(f[2])});
       mesh.curved.push_back(0);
-      mesh.control_points.insert(mesh.control_points.end(),
-                                 std::make_move_iterator(straight_nets_.begin() + std::ptrdiff_t(s * m)),
-                                 std::make_move_iterator(straight_nets_.begin() + std::ptrdiff_t((s + 1) * m)));
-      if (rational_) mesh.weights.insert(mesh.weights.end(), m, FT(1));  // RBG Sec. 4: unit weights
+      for (std::size_t k = s * m; k < (s + 1) * m; ++k) mesh.control_points.push_back(point(straight_nets_[k]));
+      if (rational_) mesh.weights.insert(mesh.weights.end(), m, MFT(1));  // RBG Sec. 4: unit weights
     }
     res_.stats.vertices = mesh.vertices.size();
     count_number_sizes(mesh);
   }
 
   /// PipelineStats::numbers of the written mesh (every coordinate and weight).
-  void count_number_sizes(const Mesh<FT>& mesh) {
+  void count_number_sizes(const Mesh<MFT>& mesh) {
     auto& n = res_.stats.numbers;
     n = {};
-    auto add = [&n](const FT& v) {
+    auto add = [&n](const MFT& v) {
       std::size_t nb, db;
-      if constexpr (std::is_same_v<FT, Rational>) {
+      if constexpr (std::is_same_v<MFT, Rational>) {
         nb = sgn(v) == 0 ? 0 : mpz_sizeinbase(v.get_num_mpz_t(), 2);
         db = mpz_sizeinbase(v.get_den_mpz_t(), 2);
       } else {
@@ -576,7 +559,7 @@ class Mesher {
   const PipelineOptions& opt_;
   MemoryBudget memory_{opt_.max_memory};
   Step current_ = Step::input;  ///< the step running, for failures raised as exceptions
-  PipelineResult<FT> res_;
+  PipelineResult<MFT> res_;
   int degree_ = 1;
   bool rational_ = false;  ///< any rational input curve: a rational mesh of order n_max + 1
   ConstructionContext<B> ctx_;
@@ -592,7 +575,6 @@ class Mesher {
   std::vector<GuardTri> guards_;
   std::set<std::pair<std::size_t, std::size_t>> guard_edges_;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<V>> edge_points_;
-  std::map<std::pair<std::size_t, std::size_t>, std::array<mpz_class, 2>> den_gcds_;  ///< exact: per linear edge, its ends' denominator gcds (x, y)
   std::vector<std::array<std::size_t, 3>> straight_;
   std::array<V, 2> rect_{};
   std::vector<V> curved_nets_, straight_nets_;
@@ -609,7 +591,7 @@ ConstructionId resolve_construction(ConstructionId requested, const CurveSet& in
 }
 
 template <Backend B>
-PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const PipelineOptions& opt) {
+PipelineResult<typename B::MeshFT> run_pipeline(const CurveSet& input, const PipelineOptions& opt) {
   try {
     switch (resolve_construction(opt.construction, input)) {
       case ConstructionId::rbg:
@@ -622,7 +604,7 @@ PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const Pipelin
         return Mesher<B, BgConstruction<B>>(input, opt).run();
     }
   } catch (const std::exception& e) {
-    PipelineResult<typename B::FT> r;
+    PipelineResult<typename B::MeshFT> r;
     r.failed_step = Step::input;
     r.reason = std::string("internal error: ") + e.what();
     return r;

@@ -21,7 +21,7 @@ ConstructionId resolve_construction(ConstructionId requested, const CurveSet& in
 
 /// Runs the construction opt.construction (resolved) on backend B.
 template <Backend B>
-PipelineResult<typename B::FT> run_pipeline(const CurveSet& input, const PipelineOptions& opt);
+PipelineResult<typename B::MeshFT> run_pipeline(const CurveSet& input, const PipelineOptions& opt);
 
 extern template PipelineResult<Rational> run_pipeline<ExactBackend>(const CurveSet&, const PipelineOptions&);
 extern template PipelineResult<double> run_pipeline<FloatBackend>(const CurveSet&, const PipelineOptions&);

@@ -17,6 +17,7 @@ namespace bguard {
 namespace {
 
 int sign_of(const Rational& v) { return sgn(v); }
+int sign_of(const InlineRational& v) { return v.sign(); }
 
 using I = CGAL::Interval_nt<false>;
 
@@ -33,6 +34,7 @@ std::pair<double, double> enclose(const Rational& q) {
 }
 
 I interval(const Rational& q) { return I(enclose(q)); }
+I interval(const InlineRational& q) { return I(q.interval()); }
 
 /// Sign of an interval, or 2 when it contains zero but is not exactly zero.
 int certain_sign(const I& v) {
@@ -106,7 +108,7 @@ bool expansion_safe(std::initializer_list<double> v) {
 
 // --- exact backend ---------------------------------------------------------
 
-std::pair<double, double> ExactBackend::to_interval(const FT& v) { return enclose(v); }
+std::pair<double, double> ExactBackend::to_interval(const FT& v) { return v.interval(); }
 
 int ExactBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
@@ -117,7 +119,7 @@ int ExactBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
     if (s != 2) return s;
   }
   ++st.exact_fallbacks;
-  return sign_of(Rational(u.x * v.y - u.y * v.x));
+  return sign_of(u.x * v.y - u.y * v.x);
 }
 
 int ExactBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
@@ -129,7 +131,7 @@ int ExactBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
     if (s != 2) return s;
   }
   ++st.exact_fallbacks;
-  return sign_of(Rational(u.x * v.x + u.y * v.y));
+  return sign_of(u.x * v.x + u.y * v.y);
 }
 
 int ExactBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r) {
@@ -142,7 +144,7 @@ int ExactBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<F
     if (s != 2) return s;
   }
   ++st.exact_fallbacks;
-  return sign_of(Rational((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x)));
+  return sign_of((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x));
 }
 
 int ExactBackend::sign_cross_diff(const Vec2<FT>& a, const Vec2<FT>& b, const Vec2<FT>& v) {
@@ -154,7 +156,7 @@ int ExactBackend::sign_cross_diff(const Vec2<FT>& a, const Vec2<FT>& b, const Ve
     if (s != 2) return s;
   }
   ++st.exact_fallbacks;
-  return sign_of(Rational(Rational(a.x - b.x) * v.y - Rational(a.y - b.y) * v.x));
+  return sign_of((a.x - b.x) * v.y - (a.y - b.y) * v.x);
 }
 
 // --- float backend ---------------------------------------------------------

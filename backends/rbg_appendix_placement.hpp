@@ -469,7 +469,7 @@ struct FrameCopy {
     Vec2<FT> d, n;
   } axis;
 };
-using ExactFrame = FrameCopy<Rational>;
+using ExactFrame = FrameCopy<ExactBackend::FT>;
 
 template <class To, class Frame, class Conv>
 FrameCopy<To> copy_frame(const Frame& f, Conv conv) {
@@ -491,9 +491,10 @@ FrameCopy<To> copy_frame(const Frame& f, Conv conv) {
 template <Backend B, class Frame>
 std::optional<SecondRow<B>> place_appendix_exactly(const Frame& f, const typename B::FT& delta, bool visibility) {
   using V = Vec2<typename B::FT>;
-  auto back = [](const Vec2<Rational>& v) { return V{B::from_rational(v.x), B::from_rational(v.y)}; };
-  const auto e = copy_frame<Rational>(f, [](const V& v) { return Vec2<Rational>{B::to_rational(v.x), B::to_rational(v.y)}; });
-  const auto row = place_appendix<ExactBackend>(e, B::to_rational(delta), visibility);
+  using Q = ExactBackend::FT;
+  auto back = [](const Vec2<Q>& v) { return V{B::from_rational(v.x.rational()), B::from_rational(v.y.rational())}; };
+  const auto e = copy_frame<Q>(f, [](const V& v) { return Vec2<Q>{Q(B::to_rational(v.x)), Q(B::to_rational(v.y))}; });
+  const auto row = place_appendix<ExactBackend>(e, Q(B::to_rational(delta)), visibility);
   if (!row) return std::nullopt;
   SecondRow<B> r;
   r.tip = back(row->tip);

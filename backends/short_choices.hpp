@@ -26,6 +26,7 @@
 #include <optional>
 #include <gmpxx.h>
 
+#include "core/inline_rational.hpp"
 #include "core/rational.hpp"
 #include "core/vec2.hpp"
 
@@ -69,6 +70,9 @@ inline Vec2<Rational> grid_point(double x, double y, int k) {
 
 /// p rounded to the dyadic grid of spacing 2^-k.
 inline Vec2<Rational> round_dyadic(const Vec2<Rational>& p, int k) { return {round_dyadic(p.x, k), round_dyadic(p.y, k)}; }
+inline Vec2<InlineRational> round_dyadic(const Vec2<InlineRational>& p, int k) {
+  return {InlineRational(round_dyadic(p.x.rational(), k)), InlineRational(round_dyadic(p.y.rational(), k))};
+}
 
 /// Distance (Euclidean, in doubles: an estimate for choosing a grid, never
 /// a decision) from (px, py) to the line through (ax, ay) with direction
@@ -84,6 +88,13 @@ inline double distance_to_line(double px, double py, double ax, double ay, doubl
 inline std::size_t bits(const Vec2<Rational>& p) {
   auto b = [](const Rational& q) {
     return std::max(mpz_sizeinbase(q.get_num_mpz_t(), 2), mpz_sizeinbase(q.get_den_mpz_t(), 2));
+  };
+  return std::max(b(p.x), b(p.y));
+}
+inline std::size_t bits(const Vec2<InlineRational>& p) {
+  auto b = [](const InlineRational& q) {
+    const Rational r = q.rational();
+    return std::max(mpz_sizeinbase(r.get_num_mpz_t(), 2), mpz_sizeinbase(r.get_den_mpz_t(), 2));
   };
   return std::max(b(p.x), b(p.y));
 }

@@ -14,6 +14,7 @@
 
 #include "backends/backend_concept.hpp"
 #include "backends/exact_combination.hpp"
+#include "core/inline_rational.hpp"
 #include "core/mesh.hpp"
 
 namespace bguard {
@@ -38,23 +39,33 @@ inline bool short_denominators(std::initializer_list<const Vec2<Rational>*> pts,
     if (mpz_size(p->x.get_den_mpz_t()) > limbs || mpz_size(p->y.get_den_mpz_t()) > limbs) return false;
   return true;
 }
+/// InlineRational: inline values have denominators below 2^126 (two limbs).
+inline bool short_denominators(std::initializer_list<const Vec2<InlineRational>*> pts, std::size_t limbs = 4) {
+  for (const auto* p : pts)
+    if (!p->x.is_inline() || !p->y.is_inline()) {
+      if (mpz_size(p->x.rational().get_den_mpz_t()) > limbs || mpz_size(p->y.rational().get_den_mpz_t()) > limbs)
+        return false;
+    }
+  return true;
+}
 
 /// Exact, with plain rational sums: a + t (b - a) / n, and
 /// a + i (b - a) / n + j (c - a) / n.
-inline std::vector<Vec2<Rational>> linear_edge_sums(const Vec2<Rational>& a, const Vec2<Rational>& b, int n) {
-  std::vector<Vec2<Rational>> pts;
+template <class FT>
+std::vector<Vec2<FT>> linear_edge_sums(const Vec2<FT>& a, const Vec2<FT>& b, int n) {
+  std::vector<Vec2<FT>> pts;
   pts.reserve(std::size_t(n) + 1);
   pts.push_back(a);
-  const Vec2<Rational> step = (b - a) / Rational(n);
+  const Vec2<FT> step = (b - a) / FT(n);
   for (int t = 1; t < n; ++t) pts.push_back(pts.back() + step);
   pts.push_back(b);
   return pts;
 }
-inline void straight_element_interior_sums(const Vec2<Rational>& a, const Vec2<Rational>& b, const Vec2<Rational>& c,
-                                           int n, Vec2<Rational>* net) {
-  const Vec2<Rational> u = (b - a) / Rational(n), v = (c - a) / Rational(n);
+template <class FT>
+void straight_element_interior_sums(const Vec2<FT>& a, const Vec2<FT>& b, const Vec2<FT>& c, int n, Vec2<FT>* net) {
+  const Vec2<FT> u = (b - a) / FT(n), v = (c - a) / FT(n);
   for (int i = 1; i < n; ++i) {
-    Vec2<Rational> row = a + Rational(i) * u;
+    Vec2<FT> row = a + FT(i) * u;
     for (int j = 1; i + j < n; ++j) {
       row += v;
       net[bernstein_index(n, n - i - j, i)] = row;
@@ -100,7 +111,12 @@ std::vector<Vec2<typename B::FT>> linear_edge(const Vec2<typename B::FT>& a, con
     for (int t = 1; t < n; ++t) pts.push_back(linear_point<B>(a, b, a, n, t, 0));
   } else {
     if (short_denominators({&a, &b})) return linear_edge_sums(a, b, n);
-    return linear_edge_exact(PointCombination(&a, &b), a, b, n);  // ((n - t) a + t b) / n
+    // Long denominators: the combination over GMP rationals (same numbers).
+    const Vec2<Rational> ra = convert<Rational>(a), rb = convert<Rational>(b);
+    pts.clear();
+    for (const auto& p : linear_edge_exact(PointCombination(&ra, &rb), ra, rb, n))
+      pts.push_back({typename B::FT(p.x), typename B::FT(p.y)});
+    return pts;
   }
   pts.push_back(b);
   return pts;
@@ -121,7 +137,15 @@ void straight_element_interior(const Vec2<typename B::FT>& a, const Vec2<typenam
   } else if (short_denominators({&a, &b, &c})) {
     straight_element_interior_sums(a, b, c, n, net);
   } else {
-    straight_element_interior_exact(PointCombination(&a, &b, &c), n, net);  // (k a + i b + j c) / n
+    // Long denominators: the combination over GMP rationals (same numbers).
+    const Vec2<Rational> ra = convert<Rational>(a), rb = convert<Rational>(b), rc = convert<Rational>(c);
+    std::vector<Vec2<Rational>> tmp(triangle_point_count(n));
+    straight_element_interior_exact(PointCombination(&ra, &rb, &rc), n, tmp.data());  // (k a + i b + j c) / n
+    for (int i = 1; i < n; ++i)
+      for (int j = 1; i + j < n; ++j) {
+        const std::size_t k = bernstein_index(n, n - i - j, i);
+        net[k] = {FT(tmp[k].x), FT(tmp[k].y)};
+      }
   }
 }
 

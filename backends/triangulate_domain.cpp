@@ -28,7 +28,7 @@ template <> struct KernelOf<FloatBackend> {
 template <> struct KernelOf<ExactBackend> {
   using K = CGAL::Exact_predicates_exact_constructions_kernel;
   static K::FT ft(const Rational& q) { return K::FT(K::FT::ET(q)); }
-  static K::Point_2 point(const Vec2<Rational>& p) { return {ft(p.x), ft(p.y)}; }
+  static K::Point_2 point(const Vec2<ExactBackend::FT>& p) { return {ft(p.x.rational()), ft(p.y.rational())}; }
 };
 
 struct FaceInfo {
@@ -111,7 +111,7 @@ DomainTriangulation triangulate_domain(const std::vector<Vec2<typename B::FT>>& 
   return out;
 }
 
-template DomainTriangulation triangulate_domain<ExactBackend>(const std::vector<Vec2<Rational>>&,
+template DomainTriangulation triangulate_domain<ExactBackend>(const std::vector<Vec2<ExactBackend::FT>>&,
                                                               const std::vector<std::pair<std::size_t, std::size_t>>&);
 template DomainTriangulation triangulate_domain<FloatBackend>(const std::vector<Vec2<double>>&,
                                                               const std::vector<std::pair<std::size_t, std::size_t>>&);

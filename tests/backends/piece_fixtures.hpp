@@ -9,12 +9,14 @@
 namespace bguard::test {
 
 /// The left-guarded piece (closed mode) of a polynomial curve, w_hat its width.
-inline Piece<ExactBackend> left_piece(Poly<Rational> c) {
+inline Piece<ExactBackend> left_piece(Poly<ExactBackend::FT> c) {
   Piece<ExactBackend> p;
   p.c = std::move(c);
   p.guard_right = false;
   p.w_hat = ExactBackend::norm(p.c.front() - p.c.back());
   return p;
 }
+
+inline Piece<ExactBackend> left_piece(const Poly<Rational>& c) { return left_piece(convert_poly<ExactBackend::FT>(c)); }
 
 }  // namespace bguard::test

@@ -215,7 +215,7 @@ TEST(RbgTip, EndpointLowestPointStillGivesVanishingInnerAngles) {
   // the angle stayed just above 90 degrees at every depth (the tip slightly
   // behind p_0 along d: tan -4.25 at depth 0, -4.7e7 at depth 10).
   using B = ExactBackend;
-  using Q = Rational;
+  using Q = ExactBackend::FT;
   ConstructionContext<B> ctx;
   ctx.mu = Q(1, 100);
   const Poly<Q> quadratic{{0, 0}, {Q(18, 5), Q(-3, 10)}, {4, 0}};
@@ -255,10 +255,10 @@ TEST(RbgTip, StraightPieceTipIsAboveTheChordMidpoint) {
   // 90 degrees under any bisection); the slab of tip_base() is the line
   // through the chord midpoint, as BG's guard of a straight curve.
   using B = ExactBackend;
-  using Q = Rational;
+  using Q = ExactBackend::FT;
   ConstructionContext<B> ctx;
   ctx.mu = Q(1, 100);
-  const Piece<B> p = left_piece({{0, 0}, {2, 0}});
+  const Piece<B> p = left_piece(Poly<Q>{{0, 0}, {2, 0}});
   const auto f = RbgConstruction<B>::frame(p, 0, ctx);
   ASSERT_TRUE(f);
   const auto hs = rbg::common_region<B>(*f);

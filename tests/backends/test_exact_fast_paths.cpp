@@ -94,8 +94,12 @@ TEST(RationalCombination, EqualsPlainArithmetic) {
   }
 }
 
-std::vector<rbg::HalfPlane<Q>> random_halfplanes(std::mt19937_64& rng, bool small) {
-  std::vector<rbg::HalfPlane<Q>> hs(2 + rng() % 4);
+// The exact backend's numbers, for the construction tests below.
+using E = ExactBackend::FT;
+using EV = Vec2<E>;
+
+std::vector<rbg::HalfPlane<E>> random_halfplanes(std::mt19937_64& rng, bool small) {
+  std::vector<rbg::HalfPlane<E>> hs(2 + rng() % 4);
   for (auto& h : hs) {
     if (small) {  // small integers: parallel, concurrent and tied vertices
       h.u = {int(rng() % 5) - 2, int(rng() % 5) - 2};
@@ -104,7 +108,7 @@ std::vector<rbg::HalfPlane<Q>> random_halfplanes(std::mt19937_64& rng, bool smal
       h.u = {random_rational(rng, 60), random_rational(rng, 60)};
       h.a = {random_rational(rng, 60), random_rational(rng, 60)};
     }
-    if (h.u == V{}) h.u = {1, 0};
+    if (h.u == EV{}) h.u = {1, 0};
   }
   return hs;
 }
@@ -114,12 +118,12 @@ TEST(RbgFilteredRegion, LowestPointAndTipBaseEqualTheReference) {
   for (int round = 0; round < 4000; ++round) {
     const bool small = round % 2 == 0;
     const auto hs = random_halfplanes(rng, small);
-    const V up = small ? V{int(rng() % 3) - 1, 1} : V{random_rational(rng, 40), random_rational(rng, 40)};
+    const EV up = small ? EV{int(rng() % 3) - 1, 1} : EV{random_rational(rng, 40), random_rational(rng, 40)};
     ASSERT_EQ(rbg::lowest_point_filtered(hs, up), rbg::lowest_point(hs, up));
-    Poly<Q> c(2 + rng() % 4);
-    for (auto& p : c) p = small ? V{int(rng() % 7) - 3, int(rng() % 7) - 3} : V{random_rational(rng, 40), random_rational(rng, 40)};
+    Poly<E> c(2 + rng() % 4);
+    for (auto& p : c) p = small ? EV{int(rng() % 7) - 3, int(rng() % 7) - 3} : EV{random_rational(rng, 40), random_rational(rng, 40)};
     // d perpendicular to up (as the side frame's axis and normal) or not.
-    const V d = rng() % 3 ? V{up.y, -up.x} : V{random_rational(rng, 20), random_rational(rng, 20)};
+    const EV d = rng() % 3 ? EV{up.y, -up.x} : EV{random_rational(rng, 20), random_rational(rng, 20)};
     ASSERT_EQ(rbg::tip_base_filtered(hs, c, d, up), rbg::tip_base(hs, c, d, up));
     // Filtered numbers (LazyNumbers) decide as the exact ones and evaluate
     // to the same point, ties (small integers: parallel and concurrent
@@ -133,7 +137,7 @@ TEST(RbgFilteredRegion, LowestPointAndTipBaseEqualTheReference) {
     const auto exact = rbg::tip_base(hs, c, d, up);
     ASSERT_EQ(lazy.has_value(), exact.has_value());
     if (exact) {
-      ASSERT_EQ((V{L::exact(lazy->x), L::exact(lazy->y)}), *exact);
+      ASSERT_EQ((EV{L::exact(lazy->x), L::exact(lazy->y)}), *exact);
     }
   }
 }
@@ -147,22 +151,22 @@ std::vector<Piece<B>> random_pieces(std::mt19937_64& rng, int count) {
     const int degree = 1 + int(rng() % 4);
     const bool rational = rng() % 4 != 0;
     InputCurve curve;
-    V p = {rational_from_double(float(unit(rng))), rational_from_double(float(unit(rng)))};
+    Vec2<Rational> p = {rational_from_double(float(unit(rng))), rational_from_double(float(unit(rng)))};
     for (int i = 0; i <= degree; ++i) {
       curve.poles.push_back(p);
-      p = p + V{rational_from_double(float(unit(rng) * 0.1)), rational_from_double(float((unit(rng) - 0.5) * 0.1))};
+      p = p + Vec2<Rational>{rational_from_double(float(unit(rng) * 0.1)), rational_from_double(float((unit(rng) - 0.5) * 0.1))};
       if (rng() % 8 == 0 && i + 1 <= degree) p = curve.poles.back() + curve.poles.back() - curve.poles[i == 0 ? 0 : i - 1];
     }
     if (rational) {
       for (int i = 0; i <= degree; ++i)
-        curve.weights.push_back(i == 0 || i == degree ? Q(1) : rational_from_double(float(weight(rng))));
+        curve.weights.push_back(i == 0 || i == degree ? Rational(1) : rational_from_double(float(weight(rng))));
     }
     Piece<B> piece;
     if (rational) {
       piece.hom = integral(homogeneous(curve));
       set_rational_form(piece);
     } else {
-      piece.c = curve.poles;
+      piece.c = convert_poly<E>(curve.poles);
     }
     const int depth = int(rng() % 5);
     for (int i = 0; i < depth; ++i) piece = (rng() & 1) ? bisect_piece(piece).first : bisect_piece(piece).second;
@@ -178,7 +182,7 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
   int placed = 0, unguardable = 0;
   for (OPoint o : {OPoint::midpoint, OPoint::p0, OPoint::below_w}) {
     ConstructionContext<B> ctx;
-    ctx.mu = Q(1, 100);
+    ctx.mu = E(1, 100);
     ctx.o_point = o;
     ctx.short_choices = false;  // the formulas (short tips: RbgShortTip below)
     for (const Piece<B>& p : random_pieces(rng, 300)) {
@@ -201,7 +205,7 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
           ASSERT_EQ(*fast->height, dot(f->axis.n, fast->tip - f->p.front()));
         }
         const int n = int(f->p.size()) - 1;
-        std::vector<V> a(triangle_point_count(n)), b(a.size());
+        std::vector<EV> a(triangle_point_count(n)), b(a.size());
         const bool ok_ref = complete_curved_net<B>(f->p, ref->tip, f->axis.d, ref->q, a.data());
         const bool ok_fast = n >= 2 ? rbg::sec33_net_exact(f->p, fast->tip, f->axis.d, fast->q, true, b.data())
                                     : complete_curved_net<B>(f->p, fast->tip, f->axis.d, fast->q, b.data());
@@ -215,7 +219,7 @@ TEST(RbgExactPlacement, EqualsTheReferenceFormulasAndNets) {
           ASSERT_TRUE(lazy && !lazy->q_complete);
           ASSERT_EQ(lazy->q.front(), ref->q.front());
           ASSERT_EQ(lazy->q.back(), ref->q.back());
-          std::vector<V> c2(a.size());
+          std::vector<EV> c2(a.size());
           ASSERT_EQ(rbg::sec33_net_exact(f->p, lazy->tip, f->axis.d, lazy->q, false, c2.data()), ok_ref);
           if (ok_ref) {
             ASSERT_EQ(a, c2);
@@ -238,7 +242,7 @@ TEST(RbgShortTip, PlacementsMeetTheoremOnePremiseAndAreShorter) {
   int shortened = 0, placed = 0;
   for (OPoint o : {OPoint::midpoint, OPoint::p0, OPoint::below_w}) {
     ConstructionContext<B> paper, shorter;
-    paper.mu = shorter.mu = Q(1, 100);
+    paper.mu = shorter.mu = E(1, 100);
     paper.o_point = shorter.o_point = o;
     paper.short_choices = false;
     for (const Piece<B>& p : random_pieces(rng, 300)) {
@@ -255,8 +259,8 @@ TEST(RbgShortTip, PlacementsMeetTheoremOnePremiseAndAreShorter) {
         EXPECT_LT(short_choice::bits(sh->tip), short_choice::bits(ref->tip));
         EXPECT_LT(dot(f->axis.n, sh->tip), dot(f->axis.n, ref->tip));
         const int n = int(f->p.size()) - 1;
-        std::vector<V> net(triangle_point_count(n));
-        std::vector<Q> w;
+        std::vector<EV> net(triangle_point_count(n));
+        std::vector<E> w;
         ASSERT_TRUE(RbgConstruction<B>::build_net(*f, *sh, net.data(), w));
         EXPECT_TRUE(rbg::satisfies_rbg_premise<B>(net.data(), w.data(), n, f->o));
       }
@@ -269,34 +273,36 @@ TEST(RbgShortTip, PlacementsMeetTheoremOnePremiseAndAreShorter) {
 TEST(StraightElementExact, EqualsTheStepwiseSums) {
   std::mt19937_64 rng(3);
   for (int round = 0; round < 500; ++round) {
-    Q shared = random_rational(rng, 150);
+    E shared = random_rational(rng, 150);
     if (shared == 0) shared = 3;
     auto pt = [&]() {
-      return rng() % 2 ? V{random_rational(rng, 200), random_rational(rng, 200)}
-                       : V{random_rational(rng, 80) / shared, random_rational(rng, 80) * shared};
+      return rng() % 2 ? EV{random_rational(rng, 200), random_rational(rng, 200)}
+                       : EV{random_rational(rng, 80) / shared, random_rational(rng, 80) * shared};
     };
-    const V a = pt(), b = pt(), c = rng() % 5 ? pt() : a;
+    const EV a = pt(), b = pt(), c = rng() % 5 ? pt() : a;
     for (int n = 1; n <= 6; ++n) {
       // The formulas these replace: a + t (b - a) / n, and a + i (b - a) / n + j (c - a) / n.
       const auto edge = linear_edge<B>(a, b, n);
-      V step = (b - a) / Q(n), cur = a;
+      EV step = (b - a) / E(n), cur = a;
       ASSERT_EQ(edge.size(), std::size_t(n + 1));
       for (int t = 1; t < n; ++t) {
         cur += step;
         ASSERT_EQ(edge[std::size_t(t)], cur);
       }
       ASSERT_EQ(edge.back(), b);
-      ASSERT_EQ(linear_edge_exact(PointCombination(&a, &b), a, b, n), linear_edge_sums(a, b, n));
-      std::vector<V> net(triangle_point_count(n)), comb(net.size()), sums(net.size());
+      const Vec2<Rational> ra = convert<Rational>(a), rb = convert<Rational>(b), rc = convert<Rational>(c);
+      ASSERT_EQ(linear_edge_exact(PointCombination(&ra, &rb), ra, rb, n), linear_edge_sums(ra, rb, n));
+      std::vector<EV> net(triangle_point_count(n)), sums(net.size());
+      std::vector<Vec2<Rational>> comb(net.size());
       straight_element_interior<B>(a, b, c, n, net.data());
-      straight_element_interior_exact(PointCombination(&a, &b, &c), n, comb.data());
+      straight_element_interior_exact(PointCombination(&ra, &rb, &rc), n, comb.data());
       straight_element_interior_sums(a, b, c, n, sums.data());
-      const V u = (b - a) / Q(n), v = (c - a) / Q(n);
+      const EV u = (b - a) / E(n), v = (c - a) / E(n);
       for (int i = 1; i < n; ++i)
         for (int j = 1; i + j < n; ++j) {
           const std::size_t k = bernstein_index(n, n - i - j, i);
-          ASSERT_EQ(net[k], a + Q(i) * u + Q(j) * v);
-          ASSERT_EQ(comb[k], net[k]);
+          ASSERT_EQ(net[k], a + E(i) * u + E(j) * v);
+          ASSERT_EQ(comb[k], convert<Rational>(net[k]));
           ASSERT_EQ(sums[k], net[k]);
         }
     }
@@ -313,15 +319,15 @@ TEST(RbgAppendixFiltered, EqualsTheExactPlacement) {
   int placed = 0, placed_float = 0;
   for (OPoint o : {OPoint::midpoint, OPoint::p0}) {
     ConstructionContext<B> ctx;
-    ctx.mu = Q(1, 100);
+    ctx.mu = E(1, 100);
     ctx.o_point = o;
     for (const Piece<B>& p : random_pieces(rng, 250)) {
       for (int side = 0; side < 2; ++side)
         for (bool vis : {false, true}) {
           const auto f = RbgConstruction<B>::frame(p, side, ctx);
           if (!f) continue;
-          const Q w0 = B::norm(f->p.front() - f->p.back());
-          const Q delta = ctx.mu * (w0 * w0 / p.w_hat);
+          const E w0 = B::norm(f->p.front() - f->p.back());
+          const E delta = ctx.mu * (w0 * w0 / p.w_hat);
           const auto ref = rbg::place_appendix<B>(*f, delta, vis);
           const auto got = rbg::place_appendix_filtered<B>(*f, delta, vis);
           ASSERT_EQ(got.has_value(), ref.has_value());

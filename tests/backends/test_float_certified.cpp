@@ -87,7 +87,7 @@ CurveSet smooth(int n) {
 }
 
 template <class T>
-PipelineResult<typename T::Backend::FT> run(const CurveSet& set) {
+PipelineResult<typename T::Backend::MeshFT> run(const CurveSet& set) {
   PipelineOptions opt;
   opt.construction = T::construction;
   return run_pipeline<typename T::Backend>(set, opt);

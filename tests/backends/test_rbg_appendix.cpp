@@ -17,7 +17,7 @@ namespace bguard::test {
 namespace {
 
 using B = ExactBackend;
-using Q = Rational;
+using Q = ExactBackend::FT;
 using Conepair = RbgConstruction<B, ConstructionId::rbg_conepair>;
 using Visibility = RbgConstruction<B, ConstructionId::rbg_visibility>;
 
@@ -85,11 +85,11 @@ TEST(RbgAppendix, Fig7ElementsAreNeverTallerThanSec33AndSometimesLess) {
       ctx.o_point = o;
       const auto& c = inst.set.curves.front();
       Piece<B> base;
-      base.c = Poly<Q>(c.poles.begin(), c.poles.end());
+      base.c = convert_poly<Q>(c.poles);
       if (!c.is_polynomial()) {  // the pipeline's form of a rational curve
         const auto form = unit_end_weight_form(homogeneous(c));
-        base.c = form.p;
-        base.w = form.w;
+        base.c = convert_poly<Q>(form.p);
+        base.w.assign(form.w.begin(), form.w.end());
       }
       base.w_hat = B::norm(base.c.front() - base.c.back());
       if (!RbgConstruction<B>::guardable(base, ctx)) continue;  // bisected first: not this comparison
@@ -191,7 +191,7 @@ bool certified(const PipelineResult<FT>& r, const CurveSet& set) {
 }
 
 template <class Backend>
-PipelineResult<typename Backend::FT> mesh(const CurveSet& set, ConstructionId c) {
+PipelineResult<typename Backend::MeshFT> mesh(const CurveSet& set, ConstructionId c) {
   PipelineOptions opt;
   opt.construction = c;
   return run_pipeline<Backend>(set, opt);
@@ -245,7 +245,7 @@ TEST(RbgPremise, PositivelyOrientedNetThatWindsOverItselfIsRefused) {
   // by more than a full turn): orientation alone would pass it; Lemma 5
   // needs a simple triangulation, so the boundary must be simple too.
   using B = ExactBackend;
-  using V = Vec2<Rational>;
+  using V = Vec2<Q>;
   const int n = 2;
   const std::vector<V> net{{1, 1}, {0, -1}, {-1, -4}, {4, 2}, {0, 0}, {-3, -1}};  // bernstein_index layout
   for (int i = 1; i <= n; ++i)
@@ -262,7 +262,7 @@ TEST(RbgPremise, PositivelyOrientedNetThatWindsOverItselfIsRefused) {
   // The lattice net (a convex triangle) of the same degree is simple.
   std::vector<V> ordered(6);
   for (int i = 0; i <= n; ++i)
-    for (int j = 0; i + j <= n; ++j) ordered[bernstein_index(n, i, j)] = V{Rational(j), Rational(n - i - j)};
+    for (int j = 0; i + j <= n; ++j) ordered[bernstein_index(n, i, j)] = V{Q(j), Q(n - i - j)};
   EXPECT_TRUE(rbg::net_boundary_is_simple<B>(ordered.data(), n));
 }
 

@@ -37,7 +37,8 @@ TYPED_TEST(StepTest, Step1SplitsALoopIntoContiguousGuardablePieces) {
   }
   // Exactly on the curve: the exact backend's pieces are the restrictions.
   if constexpr (std::is_same_v<B, ExactBackend>)
-    for (const auto& p : out) EXPECT_EQ(p.c, restrict_to(loop.c, p.s0, p.s1));
+    for (const auto& p : out)
+      EXPECT_EQ(convert_poly<Rational>(p.c), restrict_to(convert_poly<Rational>(loop.c), p.s0, p.s1));
 }
 
 TYPED_TEST(StepTest, Step1ReportsTheBudget) {

@@ -41,7 +41,7 @@ CurveSet named(const std::string& figure, std::size_t member = 0) {
 
 template <class B>
 Mesh<Rational> mesh_of(const CurveSet& set) {
-  PipelineResult<typename B::FT> r = run_pipeline<B>(set, PipelineOptions{});
+  PipelineResult<typename B::MeshFT> r = run_pipeline<B>(set, PipelineOptions{});
   EXPECT_TRUE(r.ok) << r.reason;
   return exact_copy(r.mesh);
 }

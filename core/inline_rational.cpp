@@ -1,0 +1,279 @@
+// InlineRational's GMP side: conversions and the fallback operations
+// (inline_rational.hpp says why the type exists).
+#include "core/inline_rational.hpp"
+
+#include <CGAL/mpq_class.h>
+
+#include <cfloat>
+#include <climits>
+#include <stdexcept>
+#include <cmath>
+
+namespace bguard {
+
+namespace {
+
+using i128 = InlineRational::i128;
+using u128 = InlineRational::u128;
+
+int ctz128(u128 v) {
+  const auto lo = static_cast<std::uint64_t>(v);
+  return lo ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(v >> 64));
+}
+
+/// Binary gcd (Stein), the swap as min / |difference| so that the loop has
+/// no unpredictable branch.
+std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = __builtin_ctzll(a | b);
+  a >>= __builtin_ctzll(a);
+  b >>= __builtin_ctzll(b);
+  while (a != b) {  // both odd
+    const std::uint64_t lo = a < b ? a : b;
+    const std::uint64_t diff = a < b ? b - a : a - b;  // even, > 0
+    a = lo;
+    b = diff >> __builtin_ctzll(diff);
+  }
+  return a << shift;
+}
+
+/// |v| < 2^126 into an mpz (two 64-bit limbs at most; no allocation once
+/// the mpz has two limbs).
+void set_mpz(mpz_t z, i128 v) {
+  static_assert(sizeof(mp_limb_t) == sizeof(std::uint64_t), "64-bit GMP limbs");
+  const u128 m = v < 0 ? u128(-v) : u128(v);
+  const auto lo = static_cast<mp_limb_t>(m), hi = static_cast<mp_limb_t>(m >> 64);
+  if (hi == 0) {
+    mpz_set_ui(z, lo);
+  } else {
+    mp_limb_t* d = mpz_limbs_write(z, 2);
+    d[0] = lo;
+    d[1] = hi;
+    mpz_limbs_finish(z, 2);
+  }
+  if (v < 0) mpz_neg(z, z);
+}
+
+/// An mpz below 2^126 in magnitude as an __int128 (false if it is not).
+bool get_i128(mpz_srcptr z, i128& out) {
+  const std::size_t n = mpz_size(z);
+  if (n > 2) return false;
+  const u128 m = n == 0 ? 0 : (n == 1 ? u128(mpz_getlimbn(z, 0)) : (u128(mpz_getlimbn(z, 1)) << 64) | mpz_getlimbn(z, 0));
+  if (m >= (u128(1) << 126)) return false;
+  out = mpz_sgn(z) < 0 ? -i128(m) : i128(m);
+  return true;
+}
+
+/// Per-thread GMP scratch for the fallback operations: operands and result
+/// reuse their limbs, so a fallback whose result fits inline again
+/// allocates nothing.
+struct Scratch {
+  mpq_t a, b, r;
+  Scratch() { mpq_init(a), mpq_init(b), mpq_init(r); }
+  ~Scratch() { mpq_clear(a), mpq_clear(b), mpq_clear(r); }
+};
+thread_local Scratch scratch;
+
+/// Widens [q, q] by k ulps on each side.
+std::pair<double, double> widen(double q, int k) {
+  double lo = q, hi = q;
+  for (int i = 0; i < k; ++i) {
+    lo = std::nextafter(lo, -HUGE_VAL);
+    hi = std::nextafter(hi, HUGE_VAL);
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+u128 InlineRational::gcd(u128 a, u128 b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  // A power of two (a dyadic denominator, the common case): the gcd is the
+  // smaller power of two dividing both.
+  if ((b & (b - 1)) == 0 || (a & (a - 1)) == 0) return u128(1) << std::min(ctz128(a), ctz128(b));
+  if ((a >> 64) == 0 && (b >> 64) == 0) return gcd64(std::uint64_t(a), std::uint64_t(b));
+  const int shift = ctz128(a | b);
+  a >>= ctz128(a);
+  do {
+    b >>= ctz128(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+    if ((a >> 64) == 0 && (b >> 64) == 0) return u128(gcd64(std::uint64_t(a), std::uint64_t(b))) << shift;
+  } while (b != 0);
+  return a << shift;
+}
+
+InlineRational::InlineRational(double v) {
+  if (!std::isfinite(v)) throw std::domain_error("InlineRational: not a finite double");
+  if (v == 0) return;
+  int e = 0;
+  const double m = std::frexp(v, &e);  // v = m 2^e, 0.5 <= |m| < 1
+  i128 mant = i128(std::ldexp(m, 53));  // exact: 53 bits
+  e -= 53;
+  if (e >= 0) {
+    if (e <= 72) {
+      n_ = mant << e;
+      return;
+    }
+  } else {
+    const int tz = std::min(ctz128(u128(mant < 0 ? -mant : mant)), -e);
+    mant >>= tz;
+    e += tz;
+    if (-e <= 125) {
+      n_ = mant;
+      d_ = i128(1) << -e;
+      return;
+    }
+  }
+  big_ = new Rational(rational_from_double(v));
+}
+
+void InlineRational::assign(const Rational& q) {
+  i128 n, d;
+  if (get_i128(q.get_num_mpz_t(), n) && get_i128(q.get_den_mpz_t(), d)) {
+    n_ = n;
+    d_ = d;
+    return;
+  }
+  big_ = new Rational(q);
+}
+
+void InlineRational::assign(Rational&& q) {
+  i128 n, d;
+  if (get_i128(q.get_num_mpz_t(), n) && get_i128(q.get_den_mpz_t(), d)) {
+    n_ = n;
+    d_ = d;
+    return;
+  }
+  big_ = new Rational(std::move(q));
+}
+
+Rational InlineRational::rational() const {
+  if (big_) return *big_;
+  Rational q;
+  if (n_ >= LONG_MIN && n_ <= LONG_MAX && d_ <= i128(ULONG_MAX)) {
+    mpq_set_si(q.get_mpq_t(), long(n_), static_cast<unsigned long>(d_));  // canonical already
+    return q;
+  }
+  set_mpz(q.get_num_mpz_t(), n_);
+  set_mpz(q.get_den_mpz_t(), d_);
+  return q;
+}
+
+double InlineRational::get_d() const {
+  if (big_) return big_->get_d();
+  return double(n_) / double(d_);
+}
+
+double InlineRational::nearest() const {
+  if (!big_) {
+    const double a = double(n_), b = double(d_);
+    if (i128(a) == n_ && i128(b) == d_) return a / b;  // one correctly rounded operation
+  }
+  return nearest_double(rational());
+}
+
+std::pair<double, double> InlineRational::interval() const {
+  if (big_) {
+    // mpq_get_d truncates toward zero: the value lies between that double and
+    // its neighbour away from zero (CGAL's MPFR rounding outside the range).
+    const double d = big_->get_d();
+    if (!std::isfinite(d) || std::fabs(d) > 1e300) return CGAL::to_interval(*big_);
+    const int s = sgn(*big_);
+    if (s == 0) return {0.0, 0.0};
+    return s > 0 ? std::make_pair(d, std::nextafter(d, HUGE_VAL)) : std::make_pair(std::nextafter(d, -HUGE_VAL), d);
+  }
+  if (n_ == 0) return {0.0, 0.0};
+  const double a = double(n_), b = double(d_);
+  const double q = a / b;
+  if (i128(a) == n_ && i128(b) == d_) {
+    // a and b exact: q is the rounded quotient (to nearest, or directed
+    // when a filter has set the FPU rounding), within an ulp of the value,
+    // and exact iff the remainder a - q b (exact by FMA) is zero.
+    if (std::fma(-q, b, a) == 0) return {q, q};
+    return widen(q, 1);
+  }
+  // a and b each within an ulp, the quotient within another (the filters
+  // call this with the FPU rounding upward, CGAL::Protect_FPU_rounding, so
+  // every rounding counts as directed): a relative error below 3.01 2^-52,
+  // less than 7 ulps of q (|q| >= 2^-126 is normal).
+  return widen(q, 8);
+}
+
+int InlineRational::compare(const InlineRational& a, const InlineRational& b) {
+  if (!a.big_ && !b.big_) {
+    if (a.d_ == b.d_) return a.n_ < b.n_ ? -1 : (a.n_ > b.n_ ? 1 : 0);
+    const int sa = a.sign(), sb = b.sign();
+    if (sa != sb) return sa < sb ? -1 : 1;
+    i128 l, r;
+    if (!__builtin_mul_overflow(a.n_, b.d_, &l) && !__builtin_mul_overflow(b.n_, a.d_, &r))
+      return l < r ? -1 : (l > r ? 1 : 0);
+  }
+  const int c = mpq_cmp(a.mpq(scratch.a), b.mpq(scratch.b));
+  return c < 0 ? -1 : (c > 0 ? 1 : 0);
+}
+
+mpq_srcptr InlineRational::mpq(mpq_ptr tmp) const {
+  if (big_) return big_->get_mpq_t();
+  set_mpz(mpq_numref(tmp), n_);
+  set_mpz(mpq_denref(tmp), d_);
+  return tmp;
+}
+
+InlineRational InlineRational::from_mpq(mpq_srcptr q) {
+  InlineRational r;
+  i128 n, d;
+  if (get_i128(mpq_numref(q), n) && get_i128(mpq_denref(q), d)) {
+    r.n_ = n;
+    r.d_ = d;
+  } else {
+    r.big_ = new Rational(q);
+  }
+  return r;
+}
+
+InlineRational InlineRational::slow(const InlineRational& a, const InlineRational& b, char op) {
+  mpq_srcptr x = a.mpq(scratch.a), y = b.mpq(scratch.b);
+  switch (op) {
+    case '+': mpq_add(scratch.r, x, y); break;
+    case '-': mpq_sub(scratch.r, x, y); break;
+    case '*': mpq_mul(scratch.r, x, y); break;
+    default: mpq_div(scratch.r, x, y); break;
+  }
+  return from_mpq(scratch.r);
+}
+
+namespace {
+/// floor(q) of an inline value, as an inline integer.
+i128 floor_of(i128 n, i128 d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+}  // namespace
+
+InlineRational InlineRational::simplest_between(const InlineRational& lo, const InlineRational& hi) {
+  // The continued-fraction recursion of core/rational.cpp's
+  // simplest_between() (the same, unique result), in inline numbers while
+  // they stay inline.
+  if (lo.big_ || hi.big_) return InlineRational(bguard::simplest_between(lo.rational(), hi.rational()));
+  if (lo.n_ < 0 && hi.n_ > 0) return InlineRational(0);
+  if (hi.n_ <= 0) return -simplest_between(-hi, -lo);
+  // 0 <= lo < hi.
+  const i128 fl = floor_of(lo.n_, lo.d_);
+  InlineRational next;
+  next.n_ = fl + 1;
+  if (next < hi) return next;  // an integer strictly inside
+  InlineRational f;
+  f.n_ = fl;
+  const InlineRational a = lo - f, b = hi - f;
+  if (a.sign() == 0) {  // y > 1/b: the smallest integer above 1/b
+    const InlineRational inv = InlineRational(1) / b;
+    if (inv.big_) return InlineRational(bguard::simplest_between(lo.rational(), hi.rational()));
+    InlineRational y;
+    y.n_ = floor_of(inv.n_, inv.d_) + 1;
+    return f + InlineRational(1) / y;
+  }
+  const InlineRational ib = InlineRational(1) / b, ia = InlineRational(1) / a;
+  return f + InlineRational(1) / simplest_between(ib, ia);
+}
+
+}  // namespace bguard

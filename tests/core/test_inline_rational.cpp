@@ -1,0 +1,110 @@
+// InlineRational against mpq_class: every operation gives the identical
+// canonical rational, on values chosen around the inline/heap boundary
+// (2^126) as well as the short dyadics and quotients the exact backend makes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/inline_rational.hpp"
+
+using namespace bguard;
+
+namespace {
+
+/// Random rationals: doubles, short quotients, and numbers near 2^(bits).
+std::vector<Rational> sample_values(std::mt19937_64& rng, int count) {
+  std::vector<Rational> v = {Rational(0), Rational(1), Rational(-1), Rational(1, 3), Rational(-7, 2)};
+  std::uniform_real_distribution<double> real(-10, 10);
+  std::uniform_int_distribution<int> bits(1, 140), kind(0, 3);
+  for (int i = 0; i < count; ++i) {
+    switch (kind(rng)) {
+      case 0: v.push_back(rational_from_double(real(rng))); break;
+      case 1: {
+        Rational q(long(rng() % 2001) - 1000, 1 + rng() % 997);
+        q.canonicalize();
+        v.push_back(q);
+        break;
+      }
+      default: {
+        mpz_class n = 1, d = 1;
+        mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), bits(rng));
+        mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), bits(rng));
+        n -= long(rng() % 5);
+        d += long(rng() % 7);
+        Rational q(n, d);
+        q.canonicalize();
+        if (rng() % 2) q = -q;
+        v.push_back(q);
+      }
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(InlineRational, ArithmeticMatchesGmpExactly) {
+  std::mt19937_64 rng(10);
+  const auto vals = sample_values(rng, 160);
+  std::size_t inline_results = 0, heap_results = 0;
+  for (const Rational& x : vals)
+    for (const Rational& y : vals) {
+      const InlineRational a(x), b(y);
+      ASSERT_EQ((a + b).rational(), Rational(x + y)) << x << " + " << y;
+      ASSERT_EQ((a - b).rational(), Rational(x - y)) << x << " - " << y;
+      const InlineRational p = a * b;
+      ASSERT_EQ(p.rational(), Rational(x * y)) << x << " * " << y;
+      (p.is_inline() ? inline_results : heap_results) += 1;
+      if (y != 0) ASSERT_EQ((a / b).rational(), Rational(x / y)) << x << " / " << y;
+      ASSERT_EQ(InlineRational::compare(a, b), cmp(x, y) < 0 ? -1 : (cmp(x, y) > 0 ? 1 : 0)) << x << " ? " << y;
+      ASSERT_EQ(a == b, x == y);
+    }
+  // Both representations were exercised.
+  EXPECT_GT(inline_results, 1000u);
+  EXPECT_GT(heap_results, 1000u);
+}
+
+TEST(InlineRational, ValuesComeBackInlineWhenTheyFitAgain) {
+  mpz_class big = 1;
+  mpz_mul_2exp(big.get_mpz_t(), big.get_mpz_t(), 200);
+  const InlineRational h{Rational(big)};
+  EXPECT_FALSE(h.is_inline());
+  const InlineRational q = h / InlineRational{Rational(big)};
+  EXPECT_TRUE(q.is_inline());
+  EXPECT_EQ(q.rational(), Rational(1));
+}
+
+TEST(InlineRational, DoublesAreExactAndIntervalsEnclose) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> real(-1e6, 1e6);
+  for (int i = 0; i < 2000; ++i) {
+    const double v = i == 0 ? 5e-324 : (i == 1 ? 1e300 : real(rng) * std::pow(2.0, int(rng() % 200) - 100));
+    const InlineRational a(v);
+    ASSERT_EQ(a.rational(), rational_from_double(v));
+    const auto [lo, hi] = a.interval();
+    ASSERT_LE(lo, v);
+    ASSERT_GE(hi, v);
+    if (a.is_inline()) ASSERT_EQ(lo, hi);  // an inline double's interval is the point itself
+    const InlineRational t = a / InlineRational(3);
+    const auto iv = t.interval();
+    ASSERT_LE(Rational(rational_from_double(iv.first)), t.rational());
+    ASSERT_GE(Rational(rational_from_double(iv.second)), t.rational());
+    if (!exact_double(t.rational())) ASSERT_LT(iv.first, iv.second);
+  }
+}
+
+TEST(InlineRational, SimplestBetweenIsGmpsSimplestBetween) {
+  std::mt19937_64 rng(7);
+  const auto vals = sample_values(rng, 120);
+  std::size_t checked = 0;
+  for (const Rational& x : vals)
+    for (const Rational& y : vals) {
+      if (!(x < y)) continue;
+      ASSERT_EQ(InlineRational::simplest_between(InlineRational(x), InlineRational(y)).rational(), simplest_between(x, y))
+          << x << " .. " << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 5000u);
+}
