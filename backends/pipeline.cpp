@@ -293,6 +293,7 @@ class Mesher {
         guard_edges_.insert(key(o, b));
       }
     }
+    const std::size_t guard_count = constraints.size();
     if (sides_.mode == DomainMode::bbox) {
       // A rectangle strictly around all envelopes, 10% margin.
       V lo = pieces_.front().envelope[0], hi = lo;
@@ -318,7 +319,34 @@ class Mesher {
                         c3 = vertex_id(V(rect_[0].x, rect_[1].y));
       constraints.insert(constraints.end(), {{c0, c1}, {c1, c2}, {c2, c3}, {c3, c0}});
     }
-    DomainTriangulation tri = triangulate_domain<B>(vertices_, constraints);
+    DomainTriangulation tri;
+    if (!opt_.step3.refine) {
+      tri = triangulate_domain<B>(vertices_, constraints);
+    } else {
+      // Delaunay refinement of the straight region (issue 12): BG Sec. 3.4
+      // (3) asks only for a triangulation that keeps the guarding triangles;
+      // with an angle criterion no long sliver runs from a sharp corner to
+      // the rectangle (Fig. 19's float failure was such a sliver, thinner
+      // than an ulp at its far end).
+      Step3Refinement crit;
+      const double rad = opt_.step3.angle_degrees() * 3.14159265358979323846 / 180;
+      crit.min_sin2 = rational_from_double(std::sin(rad) * std::sin(rad));  // the exact bound is this rational
+      const Rational size = opt_.step3.size_value();
+      crit.max_edge2 = size * size;
+      crit.guard_constraints = guard_count;  // the rectangle's sides come after the guard edges
+      crit.max_points = opt_.max_pieces;
+      crit.short_points = opt_.short_choices;
+      const std::size_t before = vertices_.size();
+      tri = refine_domain<B>(vertices_, constraints, crit);
+      for (std::size_t i = before; i < vertices_.size(); ++i) vertex_index_.emplace(vertices_[i], i);
+      const RefinementCounts& rc = tri.refinement;
+      stage_->count("steiner_points") = rc.steiner_points;
+      stage_->count("rectangle_splits") = rc.rectangle_splits;
+      stage_->count("refused_guard") = rc.refused_guard;
+      if constexpr (std::is_same_v<FT, double>) stage_->count("refused_rounding") = rc.refused_rounding;
+      stage_->count("refused_unreached") = rc.refused_unreached;
+      stage_->count("bad_triangles_left") = rc.bad_left;
+    }
     if (!tri.error.empty()) return fail(Step::triangulate, tri.error);
     // Split triangles edge-adjacent to two (or three) guarding triangles at
     // their centroid, so every straight triangle touches at most one (Sec. 3.4 (3)).

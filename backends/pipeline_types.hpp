@@ -33,6 +33,9 @@ struct PipelineOptions {
   /// (backends/short_choices.hpp, issue 10); false: the paper's formulas.
   /// The float backend always uses the formulas (its doubles are short).
   bool short_choices = true;
+  /// Step (3): the plain constrained Delaunay triangulation (default) or
+  /// its Delaunay refinement with an angle and size criterion (Variant::step3).
+  Step3Option step3;
   int max_depth = 1100;                    ///< depth of a piece below its input curve (a 1e-300 rad corner needs ~1000)
   std::size_t max_pieces = 4'000'000;      ///< total curve pieces, bounds memory
   std::size_t max_memory = 0;              ///< resident bytes (core/memory_budget.hpp); 0 = the default

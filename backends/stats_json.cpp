@@ -70,11 +70,12 @@ std::string mesh_stats_json(bool ok, Step failed_step, const std::string& reason
   j["format"] = "bguard-stats";
   j["version"] = 1;
   j["input"] = input;
-  j["variant"] = Variant{used, variant.backend, variant.mu, variant.o_point}.name();
+  j["variant"] = Variant{used, variant.backend, variant.mu, variant.o_point, variant.step3}.name();
   j["construction"] = to_string(variant.construction);
   j["construction_used"] = to_string(used);
   j["backend"] = variant.backend;
   j["o_point"] = to_string(variant.o_point);
+  j["step3"] = variant.step3.text();
   j["mu"] = variant.mu;
   j["outcome"] = ok ? "success" : "failure";
   if (!ok) {

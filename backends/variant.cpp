@@ -1,5 +1,7 @@
 #include "backends/variant.hpp"
 
+#include <cstdlib>
+
 namespace bguard {
 
 namespace {
@@ -60,9 +62,42 @@ const std::vector<std::string>& construction_names() {
 
 std::string construction_list() { return list_names(kConstructions); }
 std::string o_point_list() { return list_names(kOPoints); }
+double Step3Option::angle_degrees() const { return std::strtod(angle.c_str(), nullptr); }
+Rational Step3Option::size_value() const { return parse_decimal(size).value_or(Rational(0)); }
+std::string Step3Option::text() const { return refine ? "cdt:" + angle + "," + size : "plain"; }
+
+std::optional<Step3Option> parse_step3(std::string_view text, std::string* why) {
+  auto bad = [why](std::string w) -> std::optional<Step3Option> {
+    if (why) *why = std::move(w);
+    return std::nullopt;
+  };
+  Step3Option o;
+  if (text == "plain") return o;
+  if (text.substr(0, 3) != "cdt" || (text.size() > 3 && text[3] != ':'))
+    return bad("step 3 must be plain or cdt[:ANGLE[,SIZE]], got '" + std::string(text) + "'");
+  o.refine = true;
+  if (text.size() <= 4) return o;
+  std::string_view rest = text.substr(4);
+  const auto comma = rest.find(',');
+  const std::string angle(rest.substr(0, comma));
+  if (comma != std::string_view::npos) o.size = std::string(rest.substr(comma + 1));
+  // The angle: a plain decimal in (0, 30]. Above 30 deg Delaunay refinement
+  // need not terminate (Chew, Shewchuk); Ruppert's guarantee is 20.7 deg.
+  char* end = nullptr;
+  const double a = std::strtod(angle.c_str(), &end);
+  if (angle.empty() || end != angle.c_str() + angle.size() || !(a > 0) || !(a <= 30))
+    return bad("the step 3 angle must be a number of degrees in (0, 30], got '" + angle + "'");
+  o.angle = angle;
+  const auto size = parse_decimal(o.size);
+  if (o.size.empty() || !size || *size < 0)
+    return bad("the step 3 size must be a number >= 0 (0: no size criterion), got '" + o.size + "'");
+  return o;
+}
+
 std::string Variant::name() const {
   std::string s = std::string(to_string(construction)) + "/" + backend;
   if (o_point != OPoint::midpoint) s += std::string("+o=") + to_string(o_point);
+  if (step3.refine) s += "+step3=" + step3.text();
   return s;
 }
 
@@ -70,12 +105,24 @@ std::optional<Variant> parse_variant_name(std::string_view text) {
   Variant v;
   std::string_view rest = text;
   if (const auto plus = rest.find('+'); plus != std::string_view::npos) {
-    std::string_view opt = rest.substr(plus + 1);
+    std::string_view opts = rest.substr(plus + 1);
     rest = rest.substr(0, plus);
-    if (opt.substr(0, 2) != "o=") return std::nullopt;
-    const auto o = parse_o_point(opt.substr(2));
-    if (!o) return std::nullopt;
-    v.o_point = *o;
+    while (!opts.empty()) {
+      const auto next = opts.find('+');
+      const std::string_view opt = opts.substr(0, next);
+      opts = next == std::string_view::npos ? std::string_view() : opts.substr(next + 1);
+      if (opt.substr(0, 2) == "o=") {
+        const auto o = parse_o_point(opt.substr(2));
+        if (!o) return std::nullopt;
+        v.o_point = *o;
+      } else if (opt.substr(0, 6) == "step3=") {
+        const auto s3 = parse_step3(opt.substr(6));
+        if (!s3 || !s3->refine) return std::nullopt;
+        v.step3 = *s3;
+      } else {
+        return std::nullopt;
+      }
+    }
   }
   if (const auto slash = rest.find('/'); slash != std::string_view::npos) {
     const auto c = parse_construction(rest.substr(0, slash));

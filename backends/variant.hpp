@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/rational.hpp"
+
 namespace bguard {
 
 /// The element constructions (docs/design.md maps each to its file).
@@ -41,19 +43,43 @@ inline bool is_rational_construction(ConstructionId c) {
   return c == ConstructionId::rbg || c == ConstructionId::rbg_conepair || c == ConstructionId::rbg_visibility;
 }
 
+/// How step (3) of BG Sec. 3.4 triangulates the straight region: the
+/// constrained Delaunay triangulation of the envelope vertices alone
+/// ("plain", the paper's step and the default), or that triangulation
+/// refined by Delaunay refinement ("cdt:ANGLE,SIZE": every straight triangle
+/// gets a smallest angle >= ANGLE degrees and edges <= SIZE, except where a
+/// guard edge blocks the refinement; guard edges are never split, the
+/// bounding rectangle may be; backends/triangulate_domain.hpp, issue 12).
+struct Step3Option {
+  bool refine = false;
+  std::string angle = "20.7";  ///< degrees as written, 0 < ANGLE <= 30 (CGAL's default bound B = 1/8 is 20.7 deg)
+  std::string size = "0";      ///< longest edge allowed as written (input units); 0: no size criterion
+  double angle_degrees() const;  ///< the angle as a double
+  Rational size_value() const;   ///< the size, exactly (parse_decimal)
+  std::string text() const;      ///< "plain" or "cdt:ANGLE,SIZE" (canonical: parse_step3(text()) is the same value)
+  bool operator==(const Step3Option&) const = default;
+};
+
+/// Parses "plain", "cdt", "cdt:ANGLE" or "cdt:ANGLE,SIZE" (ANGLE in degrees,
+/// 0 < ANGLE <= 30; SIZE >= 0, decimal or p/q). nullopt on anything else,
+/// with *why (if given) saying what is wrong.
+std::optional<Step3Option> parse_step3(std::string_view text, std::string* why = nullptr);
+
 /// One run's variant. `name()` is the composed name used in keys, rows and
-/// reports: "construction/backend", plus "+o=..." when o is not the default,
-/// e.g. "rbg-visibility/exact", "rbg/float+o=p0".
+/// reports: "construction/backend", plus "+o=..." when o is not the default
+/// and "+step3=cdt:ANGLE,SIZE" when step (3) refines, e.g.
+/// "rbg-visibility/exact", "rbg/float+o=p0", "bg/float+step3=cdt:20.7,0".
 struct Variant {
   ConstructionId construction = ConstructionId::automatic;
   std::string backend = "exact";
   std::string mu = "1e-2";  ///< as written on the command line; keys use it verbatim
   OPoint o_point = OPoint::midpoint;
+  Step3Option step3;        ///< default plain: keys and names of plain runs are unchanged
 
   std::string name() const;
 };
 
-/// Parses a composed name "construction/backend[+o=POINT]"; a bare backend
+/// Parses a composed name "construction/backend[+o=POINT][+step3=SPEC]"; a bare backend
 /// name ("exact") means "auto/exact". nullopt when a part is unknown.
 std::optional<Variant> parse_variant_name(std::string_view text);
 

@@ -1,7 +1,7 @@
 // bguard bench run --datasets DIR... [--constructions auto,bg,rbg,...] [--backends exact,float]
 //                  [--o-points midpoint,p0,...] [--mu 1e-2,...]
 //                  [--jobs N] [--timeout S] [--memory M] --out RESULTS_DIR
-//                  [--shard K/N] [--save-meshes K] [--no-progress]
+//                  [--shard K/N] [--save-meshes K] [--no-progress] [--step3 plain|cdt[:ANGLE[,SIZE]]]
 // bguard bench merge --out RESULTS_DIR PART_DIR...
 // bguard bench worker ...   (internal: one run, one JSON line on stdout)
 // See harness/README.md for the results format.
@@ -36,6 +36,7 @@ const char* kUsage =
     "                        [--backends exact,float] [--o-points midpoint[,...]] [--mu 1e-2[,...]]\n"
     "                        [--jobs N] [--timeout SECONDS] [--memory 4G] [--shard K/N]\n"
     "                        [--save-meshes K] [--no-progress] [--optimize SPEC]\n"
+    "                        [--step3 plain|cdt[:ANGLE[,SIZE]]]\n"
     "       bguard bench merge --out RESULTS_DIR PART_DIR...\n"
     "Every (instance, variant) runs in its own worker process and is verified exactly; the\n"
     "variants are constructions x backends x o-points x mu (bg takes the midpoint o only).\n"
@@ -46,7 +47,10 @@ const char* kUsage =
     "timeout 600 s; memory 4G per worker; save-meshes 1 (meshes of the first K instances per\n"
     "dataset, for the report's pictures). --optimize SPEC: the optimisation stage after step (5)\n"
     "in every run (SPEC: default, or target=L,iterations=K,keep-straight; docs/cli.md); use\n"
-    "another RESULTS_DIR than for runs without it (the run keys do not include it).\n";
+    "another RESULTS_DIR than for runs without it (the run keys do not include it).\n"
+    "--step3 cdt[:ANGLE[,SIZE]]: step (3) refines the straight region (smallest angle >= ANGLE\n"
+    "degrees, 0 < ANGLE <= 30, default 20.7; edges <= SIZE, default 0 = no size criterion);\n"
+    "part of every variant's name and key (\"bg/float+step3=cdt:20.7,0\"); default plain.\n";
 
 
 int usage_error(const std::string& why) {
@@ -124,6 +128,12 @@ int run_cmd(int argc, char** argv, int full_argc, char** full_argv) {
       if (!value(opt.optimize)) return usage_error("--optimize needs a spec (default, or target=L,iterations=K,keep-straight)");
       bguard::opt::OptimizeOptions oo;
       if (const std::string why = bguard::opt::parse_stage_spec(opt.optimize, oo); !why.empty()) return usage_error(why);
+    } else if (a == "--step3") {
+      if (!value(v)) return usage_error("--step3 needs plain or cdt[:ANGLE[,SIZE]]");
+      std::string why;
+      const auto s3 = parse_step3(v, &why);
+      if (!s3) return usage_error(why);
+      opt.step3 = *s3;
     } else if (a == "--no-progress") {
       opt.progress = false;
     } else if (a == "-h" || a == "--help") {
@@ -199,6 +209,12 @@ int worker_cmd(int argc, char** argv) {
     }
     else if (a == "--mesh-out") req.mesh_out = v;
     else if (a == "--optimize") req.optimize = v;
+    else if (a == "--step3") {
+      std::string why;
+      const auto s3 = parse_step3(v, &why);
+      if (!s3) return usage_error("worker: " + why);
+      req.variant.step3 = *s3;
+    }
     else return usage_error("worker: unknown argument '" + a + "'");
   }
   if (req.file.empty() || !have_backend || !have_mu || req.variant.backend.empty() || req.variant.mu.empty())

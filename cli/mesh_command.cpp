@@ -1,7 +1,7 @@
 // bguard mesh INPUT.json -o MESH.json [--backend exact|float] [--mu 0.01]
 //             [--construction auto|bg|rbg|rbg-conepair|rbg-visibility] [--o-point midpoint|p0|below-w|below-half-w]
 //             [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]
-//             [--self-check auto|always|never] [--max-memory SIZE]
+//             [--self-check auto|always|never] [--max-memory SIZE] [--step3 plain|cdt[:ANGLE[,SIZE]]]
 #include <cstdio>
 #include <chrono>
 #include <cstring>
@@ -30,7 +30,11 @@ int usage_error(const std::string& why) {
                "                  [--o-point midpoint|p0|below-w|below-half-w]\n"
                "                  [--domain auto|closed|bbox] [--stats STATS.json] [--no-input-check]\n"
                "                  [--self-check auto|always|never] [--max-memory SIZE] [--optimize SPEC]\n"
-               "                  [--free-choices short|paper]\n"
+               "                  [--free-choices short|paper] [--step3 plain|cdt[:ANGLE[,SIZE]]]\n"
+               "  --step3: step (3) as the plain constrained Delaunay triangulation (default), or\n"
+               "                refined until every straight triangle has its smallest angle >= ANGLE\n"
+               "                degrees (0 < ANGLE <= 30, default 20.7) and edges <= SIZE (default 0:\n"
+               "                none), except where a guard edge blocks it (guard edges are never split)\n"
                "  --free-choices: exact backend: the guards, split points and bbox rectangle as short\n"
                "                dyadic points inside their valid regions (default), or the paper's formulas\n"
                "  --optimize: the optimisation stage after step (5) (bguard optimize; SPEC: default,\n"
@@ -49,7 +53,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
   const int code = r.ok ? kExitOk : (r.failed_step == Step::input ? kExitInvalidInput : kExitStepFailed);
   const std::string& backend = variant.backend;
   const std::string& mu_text = variant.mu;
-  const Variant used{r.construction, variant.backend, variant.mu, variant.o_point};
+  const Variant used{r.construction, variant.backend, variant.mu, variant.o_point, variant.step3};
   std::string meta = "{\"variant\": \"" + used.name() + "\", \"construction\": \"" + to_string(r.construction) +
                      "\", \"backend\": \"" + backend + "\", \"mu\": \"" + mu_text + "\", \"input\": " +
                      nlohmann::json(input).dump() + "}";
@@ -90,7 +94,7 @@ int finish(const PipelineResult<FT>& r, const std::string& input, const std::str
 }  // namespace
 
 int run_mesh(int argc, char** argv) {
-  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory, free_choices = "short";
+  std::string input, out, stats, backend = "exact", mu_text = "0.01", domain = "auto", self_check = "auto", max_memory, free_choices = "short", step3 = "plain";
   std::string construction = "auto", o_point = "midpoint", optimize;
   bool check = true;
   for (int i = 1; i < argc; ++i) {
@@ -107,6 +111,7 @@ int run_mesh(int argc, char** argv) {
     else if (a == "--optimize") { if (!value(optimize)) return usage_error("--optimize needs a spec (default, or target=L,iterations=K,keep-straight)"); }
     else if (a == "--max-memory") { if (!value(max_memory)) return usage_error("--max-memory needs a size (e.g. 4G)"); }
     else if (a == "--self-check") { if (!value(self_check)) return usage_error("--self-check needs auto|always|never"); }
+    else if (a == "--step3") { if (!value(step3)) return usage_error("--step3 needs plain or cdt[:ANGLE[,SIZE]]"); }
     else if (a == "--free-choices") { if (!value(free_choices)) return usage_error("--free-choices needs short|paper"); }
     else if (a == "-h" || a == "--help") return usage_error("help"), kExitOk;
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
@@ -142,7 +147,11 @@ int run_mesh(int argc, char** argv) {
   if (!op) return usage_error("unknown --o-point '" + o_point + "' (" + o_point_list() + ")");
   opt.construction = *cons;
   opt.o_point = *op;
-  const Variant variant{*cons, backend, mu_text, *op};
+  std::string step3_why;
+  const auto s3 = parse_step3(step3, &step3_why);
+  if (!s3) return usage_error(step3_why);
+  opt.step3 = *s3;
+  const Variant variant{*cons, backend, mu_text, *op, *s3};
   bguard::opt::OptimizeOptions optimize_opt;
   if (!optimize.empty())
     if (const std::string why = bguard::opt::parse_stage_spec(optimize, optimize_opt); !why.empty()) return usage_error(why);

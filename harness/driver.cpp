@@ -76,6 +76,7 @@ pid_t spawn(const DriverOptions& opt, Running& r) {
                                 "--construction", to_string(r.task.variant.construction),
                                 "--backend", r.task.variant.backend,
                                 "--o-point", to_string(r.task.variant.o_point), "--mu", r.task.variant.mu};
+  if (r.task.variant.step3.refine) { args.push_back("--step3"); args.push_back(r.task.variant.step3.text()); }
   if (!r.mesh_path.empty()) { args.push_back("--mesh-out"); args.push_back(r.mesh_path); }
   if (!opt.optimize.empty()) { args.push_back("--optimize"); args.push_back(opt.optimize); }
   std::vector<char*> argv;
@@ -207,7 +208,7 @@ nlohmann::ordered_json classify_worker(const Task& t, const std::string& out, co
 int run_driver(const DriverOptions& opt, const nlohmann::ordered_json& context) {
   std::vector<std::vector<Instance>> sets;
   std::vector<Task> tasks;
-  const std::vector<Variant> variants = make_variants(opt.constructions, opt.backends, opt.o_points, opt.mus);
+  const std::vector<Variant> variants = make_variants(opt.constructions, opt.backends, opt.o_points, opt.mus, opt.step3);
   try {
     for (const auto& d : opt.datasets) sets.push_back(list_dataset(d));
     tasks = make_tasks(sets, variants, opt.save_meshes);

@@ -26,6 +26,7 @@ struct DriverOptions {
   int save_meshes = 1;                 ///< keep the meshes of the first K instances of each dataset
   bool progress = true;                ///< progress lines on stderr
   std::string exe;                     ///< the bguard binary that runs `bench worker`
+  Step3Option step3;                   ///< --step3 SPEC: step (3) of every variant (part of the keys)
   std::string optimize;                ///< --optimize SPEC: the stage after step (5) in every run (empty: none)
 };
 

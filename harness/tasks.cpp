@@ -15,13 +15,13 @@ std::string Task::key() const { return variant_key(instance.dataset, instance.na
 
 std::vector<Variant> make_variants(const std::vector<ConstructionId>& constructions,
                                    const std::vector<std::string>& backends, const std::vector<OPoint>& o_points,
-                                   const std::vector<std::string>& mus) {
+                                   const std::vector<std::string>& mus, const Step3Option& step3) {
   static const std::vector<OPoint> bg_o{OPoint::midpoint};
   std::vector<Variant> out;
   for (const ConstructionId c : constructions)
     for (const auto& b : backends)
       for (const OPoint o : c == ConstructionId::bg ? bg_o : o_points)  // bg has no point o
-        for (const auto& mu : mus) out.push_back(Variant{c, b, mu, o});
+        for (const auto& mu : mus) out.push_back(Variant{c, b, mu, o, step3});
   return out;
 }
 

@@ -28,11 +28,11 @@ std::string variant_key(const std::string& dataset, const std::string& instance,
 
 /// The variants of a run: the cross product constructions x backends x o-points
 /// x mus, in that nesting order. The only place the command line's lists become
-/// variants. `bg` ignores o (RBG Def. 5 has no counterpart in BG), so bg gets the
+/// variants; every variant gets the one `step3` option (bench run --step3). `bg` ignores o (RBG Def. 5 has no counterpart in BG), so bg gets the
 /// default o-point only (no duplicate runs under other names).
 std::vector<Variant> make_variants(const std::vector<ConstructionId>& constructions,
                                    const std::vector<std::string>& backends, const std::vector<OPoint>& o_points,
-                                   const std::vector<std::string>& mus);
+                                   const std::vector<std::string>& mus, const Step3Option& step3 = {});
 
 /// Every (instance, variant), in dataset, instance, variant order. The first
 /// `save_meshes` instances of each dataset get save_mesh. Throws IoError if two

@@ -74,6 +74,7 @@ nlohmann::ordered_json base_row(const std::string& dataset, const std::string& i
   r["construction_used"] = nullptr;  // the resolved construction, once the pipeline has run
   r["backend"] = v.backend;
   r["o_point"] = to_string(v.o_point);
+  r["step3"] = v.step3.text();
   r["mu"] = v.mu;
   return r;
 }
@@ -160,12 +161,13 @@ void fill(nlohmann::ordered_json& row, const WorkerRequest& req, const CurveSet&
   if (!req.mesh_out.empty()) {
     const auto tw = Clock::now();
     try {
-      const nlohmann::ordered_json meta = {{"variant", req.variant.name()},
+      nlohmann::ordered_json meta = {{"variant", req.variant.name()},
                                            {"construction", to_string(res.construction)},
                                            {"backend", req.variant.backend},
                                            {"o_point", to_string(req.variant.o_point)},
                                            {"mu", req.variant.mu},
                                            {"input", req.file}};
+      if (req.variant.step3.refine) meta["step3"] = req.variant.step3.text();
       write_mesh(req.mesh_out, res.mesh, meta.dump());
       nlohmann::json qj;
       qj["format"] = "bguard-quality";
@@ -269,6 +271,7 @@ nlohmann::ordered_json run_one(const WorkerRequest& req) {
   opt.mu = *mu;
   opt.construction = req.variant.construction;
   opt.o_point = req.variant.o_point;
+  opt.step3 = req.variant.step3;
   try {
     bguard::opt::OptimizeOptions oo;
     if (!req.optimize.empty()) {
