@@ -76,6 +76,15 @@ struct MeshView {
   std::vector<Q> v;
   std::vector<std::array<std::size_t, 3>> straight;
   std::set<std::pair<std::size_t, std::size_t>> guard;
+  /// Per guard edge, a box in doubles around its closed diametral disk (which
+  /// contains the edge), widened by far more than the doubles' error: a
+  /// point or segment outside it can neither encroach nor meet the edge, so
+  /// the exact tests below only run on the edges whose box it touches.
+  struct Box {
+    double x0, y0, x1, y1;
+    std::size_t p, q;
+  };
+  std::vector<Box> boxes;
   std::map<std::size_t, std::vector<std::size_t>> incident;  ///< vertex -> triangles (straight: index, curved: npos)
 };
 template <class FT>
@@ -94,6 +103,12 @@ MeshView view(const Mesh<FT>& m) {
       w.straight.push_back(f);
     }
   }
+  for (const auto& [p, q] : w.guard) {
+    const double mx = (to_double(w.v[p].x) + to_double(w.v[q].x)) / 2, my = (to_double(w.v[p].y) + to_double(w.v[q].y)) / 2;
+    const double r = std::hypot(to_double(w.v[p].x) - to_double(w.v[q].x), to_double(w.v[p].y) - to_double(w.v[q].y)) / 2;
+    const double pad = r * 1e-6 + (std::fabs(mx) + std::fabs(my)) * 1e-9 + 1e-300;
+    w.boxes.push_back({mx - r - pad, my - r - pad, mx + r + pad, my + r + pad, p, q});
+  }
   return w;
 }
 
@@ -103,8 +118,15 @@ MeshView view(const Mesh<FT>& m) {
 bool blocked_by_a_guard_edge(const MeshView& w, const Q& a, const Q& b, const Q& c) {
   const Q cc = exact_circumcenter(a, b, c);
   const Q g{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
-  for (const auto& [p, q] : w.guard)
-    if (encroaches(cc, w.v[p], w.v[q]) || segments_meet(g, cc, w.v[p], w.v[q])) return true;
+  const double cx = to_double(cc.x), cy = to_double(cc.y), gx = to_double(g.x), gy = to_double(g.y);
+  const bool finite = std::isfinite(cx) && std::isfinite(cy);
+  const double pad = (std::fabs(cx) + std::fabs(cy) + std::fabs(gx) + std::fabs(gy)) * 1e-9 + 1e-300;
+  const double x0 = std::min(cx, gx) - pad, x1 = std::max(cx, gx) + pad, y0 = std::min(cy, gy) - pad,
+               y1 = std::max(cy, gy) + pad;
+  for (const auto& e : w.boxes) {
+    if (finite && (e.x1 < x0 || x1 < e.x0 || e.y1 < y0 || y1 < e.y0)) continue;
+    if (encroaches(cc, w.v[e.p], w.v[e.q]) || segments_meet(g, cc, w.v[e.p], w.v[e.q])) return true;
+  }
   return false;
 }
 
@@ -182,7 +204,7 @@ TEST(Step3Option, ParsesPlainAndCdtAndRefusesBadValues) {
   EXPECT_EQ(parse_variant_name(v.name())->step3, *d);
   v.o_point = OPoint::p0;
   EXPECT_EQ(parse_variant_name(v.name())->name(), v.name());
-  EXPECT_EQ((Variant{ConstructionId::bg, "float", "1e-2", OPoint::midpoint}.name()), "bg/float");
+  EXPECT_EQ((Variant{ConstructionId::bg, "float", "1e-2", OPoint::midpoint, {}}.name()), "bg/float");
 }
 
 // Every fixture: certified (regular, conforming, C0, partition; rounded
@@ -207,14 +229,18 @@ TYPED_TEST(Step3RefinementTest, FixturesAreCertifiedAndStraightAnglesMeetTheCrit
     }
     ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
     // The curved elements are the plain run's: step (3) refines around them.
-    if (plain.ok) EXPECT_EQ(r.stats.curved_elements, plain.stats.curved_elements);
+    if (plain.ok) {
+      EXPECT_EQ(r.stats.curved_elements, plain.stats.curved_elements);
+    }
     EXPECT_GE(r.stats.straight_elements, 1u);
     const auto rep = certify(r, set);
     EXPECT_TRUE(rep.certified()) << rep.summary();
     const AngleAudit a = audit(r.mesh, sin2_of(20.7));
     EXPECT_EQ(a.blocked, a.below) << a.below - a.blocked << " straight triangles below 20.7 deg not blocked";
     EXPECT_EQ(r.stats.count("step3", "refused_unreached"), 0u);
-    if (std::is_same_v<B, ExactBackend>) EXPECT_EQ(r.stats.count("step3", "refused_rounding"), 0u);
+    if (std::is_same_v<B, ExactBackend>) {
+      EXPECT_EQ(r.stats.count("step3", "refused_rounding"), 0u);
+    }
     EXPECT_LE(r.stats.count("step3", "bad_triangles_left"),
               r.stats.count("step3", "refused_guard") + r.stats.count("step3", "refused_rounding"));
   }

@@ -1,6 +1,7 @@
 // `bguard mesh` on bad input: a clear message naming the file, the curve and
 // the reason, the documented exit code, no crash and no (partial) output file.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdio>
@@ -179,6 +180,36 @@ TEST_F(MeshCli, ConstructionAndOPointAreValidated) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("rbg/exact+o=p0"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("degree 1,"), std::string::npos) << r.output;  // polynomial input stays polynomial
+}
+
+// --step3 (issue 12): bad values are usage errors (exit 2) with the reason
+// and no output; cdt names itself in the variant and writes the step's
+// counters into the stats.
+TEST_F(MeshCli, Step3IsValidatedAndRecorded) {
+  const std::string in = std::string(BGUARD_SOURCE_DIR) + "/tests/fixtures/fig3_cubic.json";
+  const std::string out = (dir / "o.json").string(), stats = (dir / "o.stats.json").string();
+  for (const char* bad : {"cdt:45", "cdt:0", "cdt:20,-1", "ruppert", "cdt:x"}) {
+    const CliRun r = run("mesh " + in + " -o " + out + " --step3 " + bad);
+    EXPECT_EQ(r.code, kUsage) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("step 3"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  for (const char* backend : {"exact", "float"}) {
+    const CliRun r = run("mesh " + in + " -o " + out + " --backend " + backend + " --step3 cdt:25 --stats " + stats);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(std::string("+step3=cdt:25,0")), std::string::npos) << r.output;
+    std::ifstream s(stats);
+    const auto j = nlohmann::json::parse(s);
+    EXPECT_EQ(j["step3"], "cdt:25,0");
+    bool found = false;
+    for (const auto& st : j["stages"])
+      if (st["key"] == "step3") {
+        found = true;
+        EXPECT_GT(st["counts"]["steiner_points"].get<int>(), 0) << st.dump();
+        EXPECT_EQ(st["counts"]["refused_unreached"].get<int>(), 0) << st.dump();
+      }
+    EXPECT_TRUE(found);
+  }
 }
 
 TEST_F(MeshCli, UnreadablePathIsAnIoError) {

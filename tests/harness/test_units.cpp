@@ -136,6 +136,24 @@ TEST(Tasks, VariantsAreTheCrossProductAndBgTakesTheMidpointOnly) {
   EXPECT_EQ(only_p0[1].mu, "1e-2");
 }
 
+// The step (3) option is part of the variant: its own key, row field and
+// mesh file name, so refined and plain runs can share a results directory.
+TEST(Tasks, Step3OptionIsPartOfTheKeyAndTheRow) {
+  const std::vector<std::vector<Instance>> sets{{{"A", "i0", "/x/i0.json"}}};
+  const Step3Option cdt = *parse_step3("cdt:25,1/2");
+  const auto plain = make_tasks(sets, make_variants({ConstructionId::bg}, {"float"}, {OPoint::midpoint}, {"1e-2"}), 1);
+  const auto refined =
+      make_tasks(sets, make_variants({ConstructionId::bg}, {"float"}, {OPoint::midpoint}, {"1e-2"}, cdt), 1);
+  ASSERT_EQ(refined.size(), 1u);
+  EXPECT_EQ(plain[0].key(), "A/i0|bg/float|1e-2");
+  EXPECT_EQ(refined[0].key(), "A/i0|bg/float+step3=cdt:25,1/2|1e-2");
+  EXPECT_EQ(mesh_file_name(refined[0]), "i0.bg.float.step3-cdt:25,1.2.mu1e-2.mesh.json");  // no '/' in a file name
+  const auto r = failure_row("A", "i0", "/x/i0.json", refined[0].variant, "crash", "x");
+  EXPECT_EQ(r["step3"], "cdt:25,1/2");
+  EXPECT_EQ(r["variant"], "bg/float+step3=cdt:25,1/2");
+  EXPECT_EQ(failure_row("A", "i0", "/x/i0.json", plain[0].variant, "crash", "x")["step3"], "plain");
+}
+
 TEST(Tasks, TwoConstructionsOnOneInstanceHaveDistinctKeysAndMeshFiles) {
   const std::vector<std::vector<Instance>> sets{{{"A", "i0", "/x/i0.json"}}};
   const auto t = make_tasks(
@@ -145,12 +163,12 @@ TEST(Tasks, TwoConstructionsOnOneInstanceHaveDistinctKeysAndMeshFiles) {
   EXPECT_EQ(t[1].key(), "A/i0|rbg-conepair/float+o=p0|1e-2");
   EXPECT_EQ(mesh_file_name(t[0]), "i0.rbg.float.o-p0.mu1e-2.mesh.json");
   EXPECT_EQ(mesh_file_name(t[1]), "i0.rbg-conepair.float.o-p0.mu1e-2.mesh.json");
-  const Task plain{{"A", "i0", "/x/i0.json"}, Variant{ConstructionId::rbg_visibility, "exact", "1e-3", OPoint::midpoint}};
+  const Task plain{{"A", "i0", "/x/i0.json"}, Variant{ConstructionId::rbg_visibility, "exact", "1e-3", OPoint::midpoint, {}}};
   EXPECT_EQ(mesh_file_name(plain), "i0.rbg-visibility.exact.mu1e-3.mesh.json");
 }
 
 TEST(Rows, FailureRowCarriesTheVariant) {
-  const auto r = failure_row("A", "i0", "/x/i0.json", Variant{ConstructionId::rbg, "float", "1e-2", OPoint::p0}, "crash",
+  const auto r = failure_row("A", "i0", "/x/i0.json", Variant{ConstructionId::rbg, "float", "1e-2", OPoint::p0, {}}, "crash",
                              "boom");
   EXPECT_EQ(r["format"], "bguard-run");
   EXPECT_EQ(r["version"], 2);
