@@ -286,16 +286,16 @@ class Refiner {
     std::optional<QP> p;
     if constexpr (std::is_same_v<FT, double>) {
       const QP r{rational_from_double(nearest_double(cc.x)), rational_from_double(nearest_double(cc.y))};
-      if (placeable(t, zone, a, b, c, r)) p = r;
+      if (placeable(zone, a, b, c, r)) p = r;
     } else {
       if (crit_.short_points) {
         const double r2 = to_double(sq(a, cc));
         if (const auto grid = short_choice::grid_for(std::sqrt(r2) / 64)) {
           QP r = short_choice::round_dyadic(cc, *grid);
-          if (short_choice::bits(r) < short_choice::bits(cc) && placeable(t, zone, a, b, c, r)) p = std::move(r);
+          if (short_choice::bits(r) < short_choice::bits(cc) && placeable(zone, a, b, c, r)) p = std::move(r);
         }
       }
-      if (!p && placeable(t, zone, a, b, c, cc)) p = cc;
+      if (!p && placeable(zone, a, b, c, cc)) p = cc;
     }
     if (!p) {
       // cc itself is placeable when it lies in the zone; tell the two apart.
@@ -323,7 +323,7 @@ class Refiner {
   /// p strictly inside t's circumcircle (so t is destroyed) and in a face
   /// of the zone, neither a vertex nor on a constrained edge (so inserting it
   /// splits no constraint and stays in the region).
-  bool placeable(FH, const std::vector<FH>& zone, const QP& a, const QP& b, const QP& c, const QP& p) const {
+  bool placeable(const std::vector<FH>& zone, const QP& a, const QP& b, const QP& c, const QP& p) const {
     if (!in_circle(a, b, c, p)) return false;
     for (const FH f : zone) {
       if (!in_closed(f, p)) continue;
