@@ -341,7 +341,7 @@ class Refiner {
 
   Vec2<FT> backend_point(const QP& p) const {
     if constexpr (std::is_same_v<FT, double>) return {to_double(p.x), to_double(p.y)};  // exact: p is a double
-    else return p;
+    else return {FT(p.x), FT(p.y)};
   }
 
   void insert(const QP& p, FH hint, int depth) {
@@ -375,7 +375,7 @@ class Refiner {
       if constexpr (std::is_same_v<FT, double>) return B::between(lo, hi);
       else {
         const FT quarter = (hi - lo) / 4;
-        return simplest_between(FT(lo + quarter), FT(hi - quarter));
+        return B::between(FT(lo + quarter), FT(hi - quarter));
       }
     };
     Vec2<FT> m = u;
@@ -528,7 +528,7 @@ template DomainTriangulation triangulate_domain<ExactBackend>(const std::vector<
                                                               const std::vector<std::pair<std::size_t, std::size_t>>&);
 template DomainTriangulation triangulate_domain<FloatBackend>(const std::vector<Vec2<double>>&,
                                                               const std::vector<std::pair<std::size_t, std::size_t>>&);
-template DomainTriangulation refine_domain<ExactBackend>(std::vector<Vec2<Rational>>&,
+template DomainTriangulation refine_domain<ExactBackend>(std::vector<Vec2<ExactBackend::FT>>&,
                                                          const std::vector<std::pair<std::size_t, std::size_t>>&,
                                                          const Step3Refinement&);
 template DomainTriangulation refine_domain<FloatBackend>(std::vector<Vec2<double>>&,

@@ -33,7 +33,7 @@ class Step3RefinementTest : public ::testing::Test {};
 TYPED_TEST_SUITE(Step3RefinementTest, AllVariants, VariantName);
 
 template <class T>
-PipelineResult<typename T::Backend::FT> run(const CurveSet& set, const std::string& step3) {
+PipelineResult<typename T::Backend::MeshFT> run(const CurveSet& set, const std::string& step3) {
   PipelineOptions opt;
   opt.construction = T::construction;
   opt.step3 = *parse_step3(step3);
