@@ -1,5 +1,5 @@
 // bguard optimize MESH.json --curves INPUT.json -o OUT.json [--target-length L | --adaptive LMIN,LMAX]
-//                 [--iterations K] [--keep-straight] [--stats STATS.json] [--progress]
+//                 [--iterations K] [--remesh-iterations R] [--keep-straight] [--stats STATS.json] [--progress]
 // Mesh optimisation that keeps every certificate (issue 12, optimize/optimize.hpp).
 // Exit codes (core/errors.hpp): 0 written; 2 usage (including a target length
 // <= 0 or NaN); 3 invalid input (unreadable mesh or curves, a mesh that does
@@ -31,10 +31,12 @@ int usage(const std::string& why) {
   if (!why.empty()) std::fprintf(stderr, "bguard optimize: %s\n", why.c_str());
   std::fprintf(stderr,
                "usage: bguard optimize MESH.json --curves INPUT.json -o OUT.json\n"
-               "       [--target-length L | --adaptive LMIN,LMAX] [--iterations K] [--keep-straight]\n"
-               "       [--stats STATS.json] [--progress] [--solver ceres|newton]\n"
-               "  geometric optimisation of E_conf (BG 2020 App. C.1) with Ceres; every accepted\n"
-               "  state certified regular, curve edges exact restrictions of the input curves\n"
+               "       [--target-length L | --adaptive LMIN,LMAX] [--iterations K] [--remesh-iterations R]\n"
+               "       [--keep-straight] [--stats STATS.json] [--progress] [--solver ceres|newton]\n"
+               "  geometric optimisation of E_conf (BG 2020 App. C.1, Ceres or App. A's Newton; K solver\n"
+               "  iterations per phase); with a sizing option also R iterations of split/collapse/flip\n"
+               "  (App. C.2, default 8) toward the target length (App. C.3). Every element certified\n"
+               "  regular, curve edges exact restrictions of the input curves\n"
                "exit codes: 0 written, 2 usage, 3 invalid input (mesh not of the curves, not\n"
                "            certified regular, degree mismatch), 4 optimisation failed, 5 I/O error\n");
   return kExitUsage;
@@ -92,6 +94,11 @@ int run_optimize(int argc, char** argv) {
       if (!value() || !parse_number(v, k) || !(k >= 0) || k != std::floor(k) || k > 1e6)
         return usage("--iterations needs a non-negative integer");
       o.iterations = int(k);
+    } else if (a == "--remesh-iterations") {
+      double k;
+      if (!value() || !parse_number(v, k) || !(k >= 0) || k != std::floor(k) || k > 1e6)
+        return usage("--remesh-iterations needs a non-negative integer");
+      o.remesh_iterations = int(k);
     } else if (a == "--keep-straight") {
       o.keep_straight = true;
     } else if (a == "--solver") {
@@ -155,9 +162,14 @@ int run_optimize(int argc, char** argv) {
               s.before.sj_min, s.after.sj_min, s.before.econf_mean, s.after.econf_mean, s.before.econf_max,
               s.after.econf_max, s.geometric.iterations, s.geometric.accepted_steps, s.geometric.rejected_irregular,
               s.ms_total);
-  if (o.target_length || o.adaptive)
-    std::printf("  note: the sizing option is recorded; it acts through split/collapse/flip (BG App. C.2),\n"
-                "        which are not implemented: geometric optimisation is scale invariant\n");
+  if (s.remeshed)
+    std::printf("  combinatorial: %zu iterations; split %zu done (%zu refused irregular), collapse %zu done "
+                "(%zu refused irregular, %zu over E_limit), flip %zu done (%zu refused irregular, %zu over E_limit); "
+                "%zu -> %zu elements; %.1f ms combinatorial, %.1f ms geometric\n",
+                s.remesh.iterations.size(), s.remesh.split.done, s.remesh.split.refused_irregular, s.remesh.collapse.done,
+                s.remesh.collapse.refused_irregular, s.remesh.collapse.refused_limit, s.remesh.flip.done,
+                s.remesh.flip.refused_irregular, s.remesh.flip.refused_limit, s.before.elements, s.after.elements,
+                s.ms_combinatorial, s.ms_geometric);
   return kExitOk;
 }
 

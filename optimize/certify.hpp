@@ -38,6 +38,12 @@ class EnclosureCache;
 bool certify_element(const MeshModel& m, std::size_t t, const MeshModel::BlockValues& values, CertifyStats& stats,
                      double* lower_bound = nullptr, const EnclosureCache* cache = nullptr);
 
+/// True iff a standalone control net (layout of core/mesh.hpp; `w` empty for
+/// polynomial nets) is certified regular: the same two stages as
+/// certify_element() on a net an operator proposes (BG Sec. 4.2: a collapse
+/// or flip is legal only if its new maps are certified regular).
+bool certify_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rational>& w, CertifyStats& stats);
+
 /// True iff every triangle of the state `values` is certified regular
 /// (a solver's final state, certified as a whole before it is kept).
 bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats);

@@ -27,6 +27,7 @@ std::string validate(const OptimizeOptions& o) {
       return "--adaptive needs LMIN,LMAX with 0 < LMIN <= LMAX (finite)";
   }
   if (o.iterations < 0) return "--iterations must be >= 0";
+  if (o.remesh_iterations < 0) return "--remesh-iterations must be >= 0";
   return {};
 }
 
@@ -110,7 +111,42 @@ OptimizeResult optimize_mesh(const Mesh<Rational>& mesh, const CurveSet& curves,
 
   GeometricOptions go;
   go.iterations = opt.iterations;
-  go.progress = opt.progress;
+  go.progress = opt.progress && !(opt.target_length || opt.adaptive);
+  if (opt.target_length || opt.adaptive) {
+    // Sec. 4.2 / App. C.2-C.3: combinatorial and geometric phases alternate.
+    RemeshOptions ro;
+    ro.sizing.uniform = opt.target_length;
+    ro.sizing.adaptive = opt.adaptive;
+    ro.iterations = opt.remesh_iterations;
+    ro.geometric = go;
+    ro.newton = opt.newton;
+    ro.keep_straight = opt.keep_straight;
+    ro.doubles = doubles;
+    ro.progress = opt.progress;
+    RemeshResult rr = remesh(mesh, curves, ro);
+    st.remeshed = true;
+    st.remesh = rr.stats;
+    st.geometric = rr.stats.geometric;
+    st.ms_combinatorial = rr.stats.ms_combinatorial;
+    st.ms_geometric = rr.stats.ms_geometric;
+    if (!rr.ok) {
+      r.outcome = OptimizeResult::Outcome::failed;
+      r.reason = rr.reason;
+      return r;
+    }
+    r.mesh = std::move(rr.mesh);
+    if (quality) {
+      t0 = Clock::now();
+      st.after = quality_figures(r.mesh);
+      const MeshModel final_model(r.mesh, curves, ModelOptions{opt.keep_straight, doubles});
+      const EnergyFigures e = energy_figures(final_model);
+      st.after.quad_econf_mean = e.mean, st.after.quad_econf_max = e.max;
+      st.ms_quality += ms_since(t0);
+    }
+    st.ms_total = ms_since(t_all);
+    r.outcome = OptimizeResult::Outcome::ok;
+    return r;
+  }
   t0 = Clock::now();
   if (opt.iterations > 0)
     st.geometric = opt.newton ? optimize_geometry_newton(*model, go) : optimize_geometry_ceres(*model, go);
@@ -161,6 +197,7 @@ std::string optimize_stats_json(const OptimizeResult& r, const OptimizeOptions& 
   o["adaptive"] = opt.adaptive ? nlohmann::ordered_json::array({opt.adaptive->first, opt.adaptive->second})
                                : nlohmann::ordered_json();
   o["iterations"] = opt.iterations;
+  o["remesh_iterations"] = opt.remesh_iterations;
   o["keep_straight"] = opt.keep_straight;
   o["solver"] = opt.newton ? "newton-composite-majorization" : "ceres-levenberg-marquardt";
   j["options"] = o;
@@ -183,13 +220,29 @@ std::string optimize_stats_json(const OptimizeResult& r, const OptimizeOptions& 
                     {"certificates_by_filter", g.certify.filter_decided},
                     {"certificates_exact", g.certify.exact_decided},
                     {"fast_path_fallbacks", {g.certify.enclosure_undecided, g.certify.interval_filter_undecided}}};
-  j["operations"] = {{"split", {{"done", 0}, {"refused_irregular", 0}}},
-                     {"collapse", {{"done", 0}, {"refused_irregular", 0}}},
-                     {"flip", {{"done", 0}, {"refused_irregular", 0}}},
-                     {"note", "combinatorial optimisation (BG App. C.2) is not implemented"}};
+  auto ops = [](const OperatorCounts& c) {
+    return nlohmann::ordered_json{{"done", c.done},
+                                  {"refused_irregular", c.refused_irregular},
+                                  {"refused_e_limit", c.refused_limit},
+                                  {"refused_topology", c.refused_topology}};
+  };
+  const RemeshStats& rs = s.remesh;
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
+  for (const RemeshIteration& it : rs.iterations)
+    per.push_back({{"elements", it.elements}, {"e_limit", num(it.e_limit)}, {"e_thres", num(it.e_thres)},
+                   {"split", ops(it.split)}, {"collapse", ops(it.collapse)}, {"flip", ops(it.flip)},
+                   {"ms_combinatorial", it.ms_combinatorial}, {"ms_geometric", it.ms_geometric}});
+  j["combinatorial"] = {{"ran", s.remeshed},
+                        {"iterations", rs.iterations.size()},
+                        {"e_limit_start", num(rs.e_limit_start)},
+                        {"certified_new_elements", rs.certify.calls - rs.certify.refused},
+                        {"refused_new_elements", rs.certify.refused},
+                        {"per_iteration", per}};
+  j["operations"] = {{"split", ops(rs.split)}, {"collapse", ops(rs.collapse)}, {"flip", ops(rs.flip)}};
   j["quality_before"] = quality_json(s.before);
   j["quality_after"] = quality_json(s.after);
   j["ms"] = {{"model", s.ms_model},     {"certify_input", s.ms_certify_input}, {"geometric", s.ms_geometric},
+             {"combinatorial", s.ms_combinatorial},
              {"output", s.ms_output},   {"quality", s.ms_quality},             {"total", s.ms_total}};
   return j.dump(1) + "\n";
 }

@@ -10,10 +10,13 @@
 //   optimize/element_energy.hpp   per-element residuals, certified cost evaluation
 //   optimize/geometric_ceres.hpp  geometric optimisation (Ceres, Levenberg-Marquardt)
 //   optimize/newton_majorization.hpp  the paper's Newton with composite majorization (App. A)
-// Not built (docs/design.md): combinatorial optimisation (App. C.2: split,
-// collapse, flip on OpenMesh) and gradation (App. C.3). Sizing options are
-// validated and recorded; without C.2 they cannot act (E_conf is scale
-// invariant, so geometric optimisation has no length).
+//   optimize/half_edge_mesh.hpp   OpenMesh half-edge mesh with the nets as properties (Sec. 4.2)
+//   optimize/element_nets.hpp     nets of new elements, their legality (certificate, E_limit)
+//   optimize/split_edge.hpp, collapse_edge.hpp, flip_edge.hpp  the operators (App. C.2)
+//   optimize/gradation.hpp        target lengths: uniform, adaptive with E_thres (App. C.3)
+//   optimize/combinatorial.hpp    the Botsch-Kobbelt schedule alternating with the geometric phase
+// Without a sizing option only the geometric phase runs (E_conf is scale
+// invariant: it has no length to aim for).
 #pragma once
 
 #include <optional>
@@ -21,6 +24,7 @@
 
 #include "core/curve_set.hpp"
 #include "core/mesh.hpp"
+#include "optimize/combinatorial.hpp"
 #include "optimize/geometric_ceres.hpp"
 
 namespace bguard::opt {
@@ -28,7 +32,8 @@ namespace bguard::opt {
 struct OptimizeOptions {
   std::optional<double> target_length;                 ///< --target-length L (> 0)
   std::optional<std::pair<double, double>> adaptive;   ///< --adaptive LMIN,LMAX (0 < LMIN <= LMAX)
-  int iterations = 50;                                  ///< --iterations K
+  int iterations = 50;                                  ///< --iterations K (geometric solver iterations per phase)
+  int remesh_iterations = 8;                            ///< --remesh-iterations R (App. C.2 iterations, with a sizing option)
   bool keep_straight = false;                           ///< --keep-straight
   bool progress = false;                                ///< --progress
   bool newton = false;                                  ///< --solver newton: BG App. A's Newton with composite majorization
@@ -50,10 +55,12 @@ struct QualityFigures {
 
 struct OptimizeStats {
   QualityFigures before, after;
-  GeometricStats geometric;
+  GeometricStats geometric;  ///< with remeshing: summed over its geometric phases
+  bool remeshed = false;     ///< the combinatorial phase ran (a sizing option)
+  RemeshStats remesh;
   std::size_t vertices_fixed = 0, vertices_free = 0, vertices_on_curve = 0, vertices_on_side = 0;
   std::size_t edges_curve = 0, edges_linear = 0, edges_free = 0, variables = 0;
-  double ms_model = 0, ms_certify_input = 0, ms_geometric = 0, ms_output = 0, ms_quality = 0, ms_total = 0;
+  double ms_model = 0, ms_certify_input = 0, ms_geometric = 0, ms_combinatorial = 0, ms_output = 0, ms_quality = 0, ms_total = 0;
 };
 
 struct OptimizeResult {

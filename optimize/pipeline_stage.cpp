@@ -28,11 +28,12 @@ std::string parse_stage_spec(const std::string& spec, OptimizeOptions& out) {
     if (key == "keep-straight" && eq == std::string::npos) out.keep_straight = true;
     else if (key == "target" && parse_double(val, v)) out.target_length = v;
     else if (key == "iterations" && parse_double(val, v) && v >= 0 && v == std::floor(v) && v < 1e6) out.iterations = int(v);
+    else if (key == "remesh" && parse_double(val, v) && v >= 0 && v == std::floor(v) && v < 1e6) out.remesh_iterations = int(v);
     else if (key == "adaptive" && val.find(':') != std::string::npos && parse_double(val.substr(0, val.find(':')), v) &&
              parse_double(val.substr(val.find(':') + 1), w))
       out.adaptive = std::make_pair(v, w);
     else
-      return "--optimize: cannot read '" + item + "' (target=L, adaptive=LMIN:LMAX, iterations=K, keep-straight)";
+      return "--optimize: cannot read '" + item + "' (target=L, adaptive=LMIN:LMAX, iterations=K, remesh=R, keep-straight)";
   }
   return validate(out);
 }
@@ -53,6 +54,17 @@ void run_optimize_stage(PipelineResult<FT>& r, const CurveSet& curves, const Opt
   st.count("refused_elements") = g.certify.refused;
   st.count("vertices_on_curve") = o.stats.vertices_on_curve;
   st.count("free_scalars") = o.stats.variables;
+  const RemeshStats& rs = o.stats.remesh;
+  st.count("remesh_iterations") = rs.iterations.size();
+  st.count("splits") = rs.split.done;
+  st.count("splits_refused_irregular") = rs.split.refused_irregular;
+  st.count("collapses") = rs.collapse.done;
+  st.count("collapses_refused_irregular") = rs.collapse.refused_irregular;
+  st.count("collapses_refused_e_limit") = rs.collapse.refused_limit;
+  st.count("flips") = rs.flip.done;
+  st.count("flips_refused_irregular") = rs.flip.refused_irregular;
+  st.count("flips_refused_e_limit") = rs.flip.refused_limit;
+  st.count("elements_out") = o.outcome == OptimizeResult::Outcome::ok ? o.mesh.triangles.size() : 0;
   if (o.outcome != OptimizeResult::Outcome::ok) {
     r.ok = false;
     r.failed_step = Step::optimize;

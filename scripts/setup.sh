@@ -9,6 +9,7 @@ DEB_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   libceres-dev                                             # bguard optimize: the geometric solver (docs/design.md)
+  libopenmesh-dev                                          # bguard optimize: half-edge mesh of the combinatorial phase (BG Sec. 4.2)
   nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev libjemalloc-dev
   python3 python3-pip
   # shared libraries that the gmsh and vtk wheels (export tests) load

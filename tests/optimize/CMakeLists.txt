@@ -8,3 +8,7 @@ target_link_libraries(test_cli_optimize PRIVATE bguard_core bguard_datasets GTes
 target_compile_definitions(test_cli_optimize PRIVATE BGUARD_BINARY="$<TARGET_FILE:bguard>")
 add_dependencies(test_cli_optimize bguard)
 gtest_discover_tests(test_cli_optimize DISCOVERY_TIMEOUT 60)
+add_executable(test_combinatorial test_combinatorial.cpp)
+target_link_libraries(test_combinatorial PRIVATE bguard_optimize bguard_backends bguard_verify bguard_datasets
+  GTest::gtest_main)
+gtest_discover_tests(test_combinatorial DISCOVERY_TIMEOUT 60)

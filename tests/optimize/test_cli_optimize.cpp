@@ -94,6 +94,34 @@ TEST_F(OptimizeCli, KeepStraightAndIterations) {
   EXPECT_EQ(run("verify " + path("o.json") + " --curves " + c).code, 0);
 }
 
+TEST_F(OptimizeCli, TargetLengthAndAdaptiveRemeshAndAreCertified) {
+  const std::string c = curves("c.json", 3);
+  for (const std::string backend : {"exact", "float"}) {
+    const std::string m = mesh(c, "m_" + backend + ".json", backend);
+    for (const std::string sizing : {"--target-length 0.2", "--adaptive 0.05,0.4"}) {
+      const std::string out = path("o.json"), stats = path("s.json");
+      const CliRun r = run("optimize " + m + " --curves " + c + " -o " + out + " --stats " + stats + " " + sizing +
+                           " --remesh-iterations 3 --iterations 10 --progress");
+      ASSERT_EQ(r.code, 0) << r.output;
+      EXPECT_NE(r.output.find("[optimize] iteration 3:"), std::string::npos) << r.output;  // progress
+      EXPECT_NE(r.output.find("combinatorial: 3 iterations"), std::string::npos) << r.output;
+      const CliRun v = run("verify " + out + " --curves " + c + (backend == "float" ? " --conformance rounded" : ""));
+      EXPECT_EQ(v.code, 0) << sizing << " " << backend << "\n" << v.output;
+      const auto j = nlohmann::json::parse(std::ifstream(stats));
+      EXPECT_EQ(j["combinatorial"]["ran"], true);
+      EXPECT_EQ(j["combinatorial"]["iterations"], 3);
+      const auto& ops = j["operations"];
+      EXPECT_GT(ops["split"]["done"].get<int>() + ops["collapse"]["done"].get<int>() + ops["flip"]["done"].get<int>(), 0);
+      EXPECT_EQ(j["quality_after"]["elements"].get<std::size_t>(), read_mesh(out).triangles.size());
+      EXPECT_TRUE(j["ms"].contains("combinatorial"));
+    }
+  }
+  const CliRun bad = run("optimize " + mesh(c, "m.json", "exact") + " --curves " + c + " -o " + path("x.json") +
+                         " --target-length 1 --remesh-iterations -1");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(path("x.json")));
+}
+
 TEST_F(OptimizeCli, MeshStageAfterStep5) {
   const std::string c = curves("c.json", 3);
   for (const std::string backend : {"exact", "float"}) {

@@ -1,0 +1,156 @@
+#include "optimize/element_nets.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "optimize/curve_pieces.hpp"
+
+namespace bguard::opt {
+
+void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rational>& w, const std::array<Bary, 3>& d,
+             std::vector<Vec2<Rational>>& out_p, std::vector<Rational>& out_w) {
+  const bool rational = !w.empty();
+  const std::size_t per = triangle_point_count(n);
+  // Homogeneous points (w x, w y, w): de Casteljau steps with different
+  // barycentric arguments evaluate the blossom.
+  std::vector<std::array<Rational, 3>> H(per);
+  for (std::size_t q = 0; q < per; ++q) {
+    const Rational wq = rational ? w[q] : Rational(1);
+    H[q] = {wq * p[q].x, wq * p[q].y, wq};
+  }
+  out_p.assign(per, {});
+  out_w.assign(rational ? per : 0, Rational(1));
+  std::vector<std::array<Rational, 3>> cur, next;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; i + j <= n; ++j) {
+      cur = H;
+      int m = n;
+      for (int step = 0; step < n; ++step) {
+        const Bary& u = d[std::size_t(step < i ? 0 : step < i + j ? 1 : 2)];
+        next.assign(triangle_point_count(m - 1), {});
+        for (int a = 0; a <= m - 1; ++a)
+          for (int b = 0; a + b <= m - 1; ++b) {
+            const std::size_t pa = bernstein_index(m, a + 1, b), pb = bernstein_index(m, a, b + 1),
+                              pc = bernstein_index(m, a, b);
+            auto& r = next[bernstein_index(m - 1, a, b)];
+            for (int c = 0; c < 3; ++c) {
+              Rational v = 0;
+              if (sgn(u[0]) != 0) v += u[0] * cur[pa][std::size_t(c)];
+              if (sgn(u[1]) != 0) v += u[1] * cur[pb][std::size_t(c)];
+              if (sgn(u[2]) != 0) v += u[2] * cur[pc][std::size_t(c)];
+              r[std::size_t(c)] = v;
+            }
+          }
+        cur.swap(next);
+        --m;
+      }
+      const std::size_t pos = bernstein_index(n, i, j);
+      const Rational& W = cur[0][2];
+      out_p[pos] = {cur[0][0] / W, cur[0][1] / W};
+      if (rational) out_w[pos] = W;
+    }
+}
+
+EdgePoints curve_edge(const HalfEdgeMesh& h, int curve, const Rational& t0, const Rational& t1) {
+  ExactPiece piece = canonical_piece(h.curves->curves[std::size_t(curve)], t0, t1, h.n, h.rational);
+  EdgePoints e;
+  for (auto& q : piece.p) e.p.push_back({h.round_if(q.x), h.round_if(q.y)});
+  for (auto& q : piece.w) e.w.push_back(h.round_if(q));
+  if (h.rational && e.w.empty()) e.w.assign(std::size_t(h.n + 1), Rational(1));
+  return e;
+}
+
+EdgePoints straight_edge(const HalfEdgeMesh& h, const Vec2<Rational>& a, const Vec2<Rational>& b) {
+  EdgePoints e;
+  for (int s = 0; s <= h.n; ++s) {
+    const Rational l(s, h.n);
+    const Vec2<Rational> q = a + l * (b - a);
+    e.p.push_back({h.round_if(q.x), h.round_if(q.y)});
+  }
+  e.p.front() = a, e.p.back() = b;
+  if (h.rational) e.w.assign(std::size_t(h.n + 1), Rational(1));
+  return e;
+}
+
+FaceNet assemble_net(const HalfEdgeMesh& h, const std::array<VH, 3>& corner, const std::array<EdgePoints, 3>& edge) {
+  const int n = h.n;
+  FaceNet f;
+  f.corner = corner;
+  const std::size_t per = triangle_point_count(n);
+  f.p.assign(per, {});
+  f.w.assign(h.rational ? per : 0, Rational(1));
+  const Vec2<Rational>& a = h.vd(corner[0]).p;
+  const Vec2<Rational>& b = h.vd(corner[1]).p;
+  const Vec2<Rational>& c = h.vd(corner[2]).p;
+  for (const std::size_t pos : interior_layout(n)) {
+    // Recover (i, j) of the layout position.
+    for (int i = 1; i < n; ++i)
+      for (int j = 1; i + j < n; ++j)
+        if (bernstein_index(n, i, j) == pos) {
+          const Vec2<Rational> q = (Rational(i) * a + Rational(j) * b + Rational(n - i - j) * c) / Rational(n);
+          f.p[pos] = {h.round_if(q.x), h.round_if(q.y)};
+        }
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<std::size_t> lay = edge_layout(n, k);
+    for (int s = 0; s <= n; ++s) {
+      f.p[lay[std::size_t(s)]] = edge[std::size_t(k)].p[std::size_t(s)];
+      if (h.rational) f.w[lay[std::size_t(s)]] = edge[std::size_t(k)].w[std::size_t(s)];
+    }
+  }
+  return f;
+}
+
+double net_max_econf(const BasisTable& B, const FaceNet& f) {
+  std::vector<double> x(B.per), y(B.per), w(f.w.size());
+  for (std::size_t q = 0; q < B.per; ++q) x[q] = f.p[q].x.get_d(), y[q] = f.p[q].y.get_d();
+  for (std::size_t q = 0; q < w.size(); ++q) w[q] = f.w[q].get_d();
+  double mx = 0;
+  for (std::size_t k = 0; k < B.rule.size(); ++k) {
+    double e;
+    if (!energy_at(B, k, x.data(), y.data(), w.empty() ? nullptr : w.data(), &e) || !std::isfinite(e))
+      return std::numeric_limits<double>::infinity();
+    mx = std::max(mx, e);
+  }
+  return mx;
+}
+
+void count(OperatorCounts& c, OpOutcome o) {
+  switch (o) {
+    case OpOutcome::done: ++c.done; break;
+    case OpOutcome::refused_irregular: ++c.refused_irregular; break;
+    case OpOutcome::refused_limit: ++c.refused_limit; break;
+    case OpOutcome::refused_topology: ++c.refused_topology; break;
+    case OpOutcome::not_wanted: break;
+  }
+}
+
+OpOutcome legal(const std::vector<FaceNet>& faces, const OperatorContext& ctx, bool check_limit, int n) {
+  // E_limit first: a double evaluation, far cheaper than the certificate. A
+  // sample with det J <= 0 (E_conf infinite) goes to the certificate, so that
+  // a folding move is counted as refused irregular, not as over the limit.
+  bool over = false, folded_sample = false;
+  if (check_limit)
+    for (const FaceNet& f : faces) {
+      const double e = net_max_econf(*ctx.basis, f);
+      if (std::isinf(e)) folded_sample = true;
+      else if (!(e < ctx.e_limit)) over = true;
+    }
+  if (over && !folded_sample) return OpOutcome::refused_limit;
+  for (const FaceNet& f : faces)
+    if (!certify_net(n, f.p, f.w, *ctx.certify)) return OpOutcome::refused_irregular;
+  return over || folded_sample ? OpOutcome::refused_limit : OpOutcome::done;
+}
+
+void store_faces(HalfEdgeMesh& h, const std::vector<FaceNet>& faces) {
+  for (const FaceNet& f : faces) {
+    const HH he = h.om.find_halfedge(f.corner[0], f.corner[1]);
+    const FH fh = h.om.face_handle(he);
+    FaceData& d = h.fd(fh);
+    d.anchor = f.corner[0];
+    d.p = f.p;
+    d.w = f.w;
+  }
+}
+
+}  // namespace bguard::opt
