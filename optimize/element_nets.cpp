@@ -20,6 +20,55 @@ void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rati
   }
   out_p.assign(per, {});
   out_w.assign(rational ? per : 0, Rational(1));
+  // Fast path (every split): each argument a corner e_a, e_b, e_c or the
+  // midpoint M of a b. A corner argument only selects a sub-net and M
+  // steps commute with it, so b(.., M^m, ..) is the point of the net after m
+  // midpoint steps at the index the corner arguments add up to: O(n^3)
+  // instead of O(n^5).
+  const Rational half(1, 2);
+  auto unit = [](const Bary& u) {
+    int one = -1, zeros = 0;
+    for (int c = 0; c < 3; ++c) {
+      if (u[std::size_t(c)] == 1) one = c;
+      zeros += sgn(u[std::size_t(c)]) == 0;
+    }
+    return zeros == 2 ? one : -1;
+  };
+  const bool fast = [&] {
+    for (const Bary& u : d)
+      if (unit(u) < 0 && !(u[0] == half && u[1] == half && sgn(u[2]) == 0)) return false;
+    return true;
+  }();
+  if (fast) {
+    std::vector<std::vector<std::array<Rational, 3>>> level{H};
+    for (int m = n; m >= 1; --m) {
+      const auto& L = level.back();
+      std::vector<std::array<Rational, 3>> next(triangle_point_count(m - 1));
+      for (int a = 0; a <= m - 1; ++a)
+        for (int b = 0; a + b <= m - 1; ++b) {
+          const auto& pa = L[bernstein_index(m, a + 1, b)];
+          const auto& pb = L[bernstein_index(m, a, b + 1)];
+          auto& r = next[bernstein_index(m - 1, a, b)];
+          for (int c = 0; c < 3; ++c) r[std::size_t(c)] = half * (pa[std::size_t(c)] + pb[std::size_t(c)]);
+        }
+      level.push_back(std::move(next));
+    }
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const int cnt[3] = {i, j, n - i - j};
+        int mid = 0, idx[3] = {0, 0, 0};
+        for (int s = 0; s < 3; ++s) {
+          const int u = unit(d[std::size_t(s)]);
+          if (u < 0) mid += cnt[s];
+          else idx[u] += cnt[s];
+        }
+        const auto& q = level[std::size_t(mid)][bernstein_index(n - mid, idx[0], idx[1])];
+        const std::size_t pos = bernstein_index(n, i, j);
+        out_p[pos] = {q[0] / q[2], q[1] / q[2]};
+        if (rational) out_w[pos] = q[2];
+      }
+    return;
+  }
   std::vector<std::array<Rational, 3>> cur, next;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; i + j <= n; ++j) {

@@ -212,6 +212,35 @@ TEST(CombinatorialOperators, CollapseAlongCurveMergesIntoTheExactRestriction) {
   EXPECT_TRUE(verified(out, b.curves).certified()) << verified(out, b.curves).summary();
 }
 
+TEST(ElementNets, BisectionIsTheParentMapOnTheHalfExactly) {
+  // A cubic rational net with arbitrary exact points and weights: each half's
+  // map at a point q equals the parent's at the mapped point (evaluation as
+  // the blossom with all three arguments equal, the general path).
+  const int n = 3;
+  std::vector<Vec2<R>> p;
+  std::vector<R> w;
+  for (std::size_t q = 0; q < triangle_point_count(n); ++q) {
+    p.push_back(V(R(int(q * q % 7), 3) + R(int(q)), R(int(q * 5 % 11), 4)));
+    w.push_back(R(int(q % 4) + 1, 2));
+  }
+  const R h(1, 2);
+  const opt::Bary A{1, 0, 0}, B{0, 1, 0}, C{0, 0, 1}, M{h, h, 0}, q{R(1, 5), R(1, 3), R(7, 15)};
+  auto eval = [&](const std::vector<Vec2<R>>& net, const std::vector<R>& wt, const opt::Bary& u) {
+    std::vector<Vec2<R>> out;
+    std::vector<R> ow;
+    opt::sub_net(n, net, wt, {u, u, u}, out, ow);
+    return out[0];
+  };
+  for (const auto& d : {std::array<opt::Bary, 3>{A, M, C}, std::array<opt::Bary, 3>{M, B, C}}) {
+    std::vector<Vec2<R>> sp;
+    std::vector<R> sw;
+    opt::sub_net(n, p, w, d, sp, sw);
+    opt::Bary mapped;
+    for (int c = 0; c < 3; ++c) mapped[std::size_t(c)] = q[0] * d[0][std::size_t(c)] + q[1] * d[1][std::size_t(c)] + q[2] * d[2][std::size_t(c)];
+    EXPECT_EQ(eval(sp, sw, q), eval(p, w, mapped));
+  }
+}
+
 TEST(CombinatorialOperators, ELimitRefusesAnOtherwiseLegalFlip) {
   Pentagon p;
   Fixture fx;
