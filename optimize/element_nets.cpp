@@ -176,19 +176,23 @@ void count(OperatorCounts& c, OpOutcome o) {
 
 OpOutcome legal(const std::vector<FaceNet>& faces, const OperatorContext& ctx, bool check_limit, int n) {
   // E_limit first: a double evaluation, far cheaper than the certificate. A
-  // sample with det J <= 0 (E_conf infinite) goes to the certificate, so that
-  // a folding move is counted as refused irregular, not as over the limit.
-  bool over = false, folded_sample = false;
-  if (check_limit)
-    for (const FaceNet& f : faces) {
-      const double e = net_max_econf(*ctx.basis, f);
-      if (std::isinf(e)) folded_sample = true;
-      else if (!(e < ctx.e_limit)) over = true;
-    }
-  if (over && !folded_sample) return OpOutcome::refused_limit;
+  // sample with det J <= 0 in doubles (E_conf infinite) goes to the
+  // certificate, so that a folding move is counted as refused irregular. A
+  // certified element whose E_conf is still not finite in doubles (det J
+  // below double resolution at a sample, seen on float A meshes after splits
+  // of elements with det J lower bounds near 1e-20) is refused by every
+  // operator, splits included: the geometric phase could not evaluate its
+  // energy, and Ceres' first evaluation would fail for the whole mesh.
+  bool over = false, not_finite = false;
+  for (const FaceNet& f : faces) {
+    const double e = net_max_econf(*ctx.basis, f);
+    if (!std::isfinite(e)) not_finite = true;
+    else if (check_limit && !(e < ctx.e_limit)) over = true;
+  }
+  if (over && !not_finite) return OpOutcome::refused_limit;
   for (const FaceNet& f : faces)
     if (!certify_net(n, f.p, f.w, *ctx.certify)) return OpOutcome::refused_irregular;
-  return over || folded_sample ? OpOutcome::refused_limit : OpOutcome::done;
+  return over || not_finite ? OpOutcome::refused_limit : OpOutcome::done;
 }
 
 void store_faces(HalfEdgeMesh& h, const std::vector<FaceNet>& faces) {

@@ -77,8 +77,9 @@ struct OperatorContext {
   CertifyStats* certify = nullptr;
 };
 
-/// Legality of a set of new elements: certified regular (all), and
-/// (`check_limit`) max E_conf < E_limit.
+/// Legality of a set of new elements: certified regular (all), E_conf
+/// finite in doubles at every sample point (all; else refused_limit), and
+/// (`check_limit`: collapse, flip) max E_conf < E_limit.
 OpOutcome legal(const std::vector<FaceNet>& faces, const OperatorContext& ctx, bool check_limit, int n);
 
 /// Writes proposed faces into the mesh after the connectivity change: each
