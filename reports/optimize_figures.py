@@ -72,6 +72,7 @@ def main():
     ap.add_argument("-o", "--out", required=True)
     ap.add_argument("--hist")
     ap.add_argument("--iso", type=int, default=2)
+    ap.add_argument("--dpi", type=int, default=150)
     a = ap.parse_args()
     curves = plot_mesh.load_curves(a.curves)
     meshes = [(label, json.load(open(path))) for label, path in a.mesh]
@@ -83,7 +84,7 @@ def main():
         ax.set_title(f"{label}: {len(m['triangles'])} elements\nE_conf mean {np.mean(e[np.isfinite(e)]):.3g}, "
                      f"max {np.max(e):.3g}", fontsize=9)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=150)
+    fig.savefig(a.out, dpi=a.dpi)
     print(f"wrote {a.out}")
     if a.hist:
         fig, ax = plt.subplots(figsize=(6, 3.5))

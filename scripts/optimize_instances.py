@@ -43,6 +43,11 @@ def diagonal(curves_file):
     return math.hypot(max(xs) - min(xs), max(ys) - min(ys))
 
 
+def fmt(x, spec):
+    """A figure as text; null (a NaN or infinite figure in the stats) as n/a."""
+    return "n/a" if x is None else format(x, spec)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("inputs", nargs="+")
@@ -93,8 +98,9 @@ def main():
                    "target": sizing[1], "quality_before": qb, "quality_after": qa, "operations": o, "ms": s["ms"]}
             rows.append(row)
             print(f"| {name} | {backend} | {sizing[1][:8]} | {qb['elements']} -> {qa['elements']} | "
-                  f"{qb['min_scaled_jacobian']:.2g} -> {qa['min_scaled_jacobian']:.2g} | "
-                  f"{qb['e_conf_mean']:.3g} -> {qa['e_conf_mean']:.3g} | {qb['e_conf_max']:.3g} -> {qa['e_conf_max']:.3g} | "
+                  f"{fmt(qb['min_scaled_jacobian'], '.2g')} -> {fmt(qa['min_scaled_jacobian'], '.2g')} | "
+                  f"{fmt(qb['e_conf_mean'], '.3g')} -> {fmt(qa['e_conf_mean'], '.3g')} | "
+                  f"{fmt(qb['e_conf_max'], '.3g')} -> {fmt(qa['e_conf_max'], '.3g')} | "
                   f"{o['split']['done']} / {o['collapse']['done']} / {o['flip']['done']} | {s['ms']['total']:.0f} | "
                   f"{'yes' if v.returncode == 0 else 'NO'} |", flush=True)
     json.dump(rows, open(os.path.join(a.out, "rows.json"), "w"), indent=1)
