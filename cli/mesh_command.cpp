@@ -34,7 +34,7 @@ int usage_error(const std::string& why) {
                "  --free-choices: exact backend: the guards, split points and bbox rectangle as short\n"
                "                dyadic points inside their valid regions (default), or the paper's formulas\n"
                "  --optimize: the optimisation stage after step (5) (bguard optimize; SPEC: default,\n"
-               "                or target=L,iterations=K,keep-straight)\n"
+               "                or target=L|adaptive=LMIN:LMAX,remesh=R,iterations=K,keep-straight)\n"
                "  --max-memory: resident-memory budget, e.g. 4G or 512M (default: 3/4 of the\n"
                "                machine's memory); exceeding it fails the running step (exit 4)\n"
                "  --construction: auto (default) is bg for polynomial input and rbg when any\n"
@@ -104,7 +104,7 @@ int run_mesh(int argc, char** argv) {
     else if (a == "--domain") { if (!value(domain)) return usage_error("--domain needs auto|closed|bbox"); }
     else if (a == "--stats") { if (!value(stats)) return usage_error("--stats needs a path"); }
     else if (a == "--no-input-check") check = false;
-    else if (a == "--optimize") { if (!value(optimize)) return usage_error("--optimize needs a spec (default, or target=L,iterations=K,keep-straight)"); }
+    else if (a == "--optimize") { if (!value(optimize)) return usage_error("--optimize needs a spec (default, or target=L|adaptive=LMIN:LMAX,remesh=R,iterations=K,keep-straight)"); }
     else if (a == "--max-memory") { if (!value(max_memory)) return usage_error("--max-memory needs a size (e.g. 4G)"); }
     else if (a == "--self-check") { if (!value(self_check)) return usage_error("--self-check needs auto|always|never"); }
     else if (a == "--free-choices") { if (!value(free_choices)) return usage_error("--free-choices needs short|paper"); }

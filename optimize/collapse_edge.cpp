@@ -88,7 +88,7 @@ OpOutcome try_collapse(HalfEdgeMesh& h, HH he, const OperatorContext& ctx) {
     auto spoke = [&](VH a) -> EdgePoints {  // w -> a
       if (a == u && merged.curve >= 0) return curve_edge(h, merged.curve, merged.t_w, merged.t_x);
       if (h.om.find_halfedge(w, a).is_valid()) return existing_edge(h, w, a);
-      return straight_edge(h, h.vd(w).p, h.vd(a).p);
+      return straight_edge(h, w, a);
     };
     std::array<EdgePoints, 3> edges;
     edges[0] = spoke(x);

@@ -109,7 +109,20 @@ EdgePoints curve_edge(const HalfEdgeMesh& h, int curve, const Rational& t0, cons
   return e;
 }
 
-EdgePoints straight_edge(const HalfEdgeMesh& h, const Vec2<Rational>& a, const Vec2<Rational>& b) {
+Rational corner_weight(const HalfEdgeMesh& h, VH v) {
+  if (!h.rational) return Rational(1);
+  for (const FH f : h.om.vf_range(v)) {
+    const auto c = h.corners(f);
+    const std::size_t pos = c[0] == v ? bernstein_index(h.n, h.n, 0) : c[1] == v ? bernstein_index(h.n, 0, h.n)
+                                                                                : bernstein_index(h.n, 0, 0);
+    return h.fd(f).w[pos];
+  }
+  return Rational(1);
+}
+
+EdgePoints straight_edge(const HalfEdgeMesh& h, VH va, VH vb) {
+  const Vec2<Rational>& a = h.vd(va).p;
+  const Vec2<Rational>& b = h.vd(vb).p;
   EdgePoints e;
   for (int s = 0; s <= h.n; ++s) {
     const Rational l(s, h.n);
@@ -117,7 +130,11 @@ EdgePoints straight_edge(const HalfEdgeMesh& h, const Vec2<Rational>& a, const V
     e.p.push_back({h.round_if(q.x), h.round_if(q.y)});
   }
   e.p.front() = a, e.p.back() = b;
-  if (h.rational) e.w.assign(std::size_t(h.n + 1), Rational(1));
+  if (h.rational) {
+    e.w.assign(std::size_t(h.n + 1), Rational(1));
+    e.w.front() = corner_weight(h, va);
+    e.w.back() = corner_weight(h, vb);
+  }
   return e;
 }
 

@@ -44,8 +44,17 @@ struct EdgePoints {
 /// (optimize/curve_pieces.hpp canonical form), rounded for float meshes.
 EdgePoints curve_edge(const HalfEdgeMesh& h, int curve, const Rational& t0, const Rational& t1);
 
-/// The straight edge from a to b with uniformly spaced control points (weight 1), rounded for float meshes.
-EdgePoints straight_edge(const HalfEdgeMesh& h, const Vec2<Rational>& a, const Vec2<Rational>& b);
+/// The straight edge from vertex a to vertex b with uniformly spaced control
+/// points, rounded for float meshes. Rational meshes: the end weights are the
+/// vertices' corner weights (corner_weight), the inner ones 1; the image is
+/// the segment whatever the (positive) weights.
+EdgePoints straight_edge(const HalfEdgeMesh& h, VH a, VH b);
+
+/// The weight of vertex v as a corner of its elements (1 for polynomial
+/// meshes). A split vertex inside an element gets the parent's homogeneous
+/// weight at the midpoint, not 1, and C0 (shared edges with equal weights)
+/// makes it the same in every element at v; new edges must end with it.
+Rational corner_weight(const HalfEdgeMesh& h, VH v);
 
 /// The net of a new element with corners a, b, c (counter-clockwise) from
 /// its three edges (edge k from corner k to corner k + 1) and the

@@ -18,7 +18,7 @@ OpOutcome try_flip(HalfEdgeMesh& h, EH e, const OperatorContext& ctx) {
     h.edge_points(f, a, b, ep.p, ep.w);
     return ep;
   };
-  const EdgePoints yx = straight_edge(h, h.vd(y).p, h.vd(x).p);
+  const EdgePoints yx = straight_edge(h, y, x);
   EdgePoints xy = yx;
   std::reverse(xy.p.begin(), xy.p.end());
   std::reverse(xy.w.begin(), xy.w.end());

@@ -362,5 +362,39 @@ TYPED_TEST(RemeshVariants, KeepStraightNetworkDIsCertified) {
   remesh_and_verify<TypeParam>(set, o);
 }
 
+// RBG Fig. 7: rational cubics with non-unit inner weights. Splits inside
+// rational elements give their new vertex the parent's homogeneous weight as
+// corner weight; later collapses and flips must end their new edges with it
+// (a weight 1 there broke C0 of the weights on these instances).
+template <class B>
+class RemeshRational : public ::testing::Test {};
+TYPED_TEST_SUITE(RemeshRational, AllBackends, BackendName);
+
+TYPED_TEST(RemeshRational, Fig7WeightVectorsAreCertified) {
+  using B = TypeParam;
+  constexpr bool doubles = std::is_same_v<typename B::FT, double>;
+  gen::GenParams gp;
+  gp.dataset = "rbg-fig7";
+  ASSERT_EQ(gen::validate(gp), "");
+  for (std::size_t member = 1; member < 5; ++member) {  // member 0: unit weights (polynomial)
+    const CurveSet set = gen::generate_instance(gp, member).set;
+    ASSERT_FALSE(set.curves[0].is_polynomial());
+    PipelineResult<typename B::FT> pr = run_pipeline<B>(set, PipelineOptions{});
+    ASSERT_TRUE(pr.ok) << pr.reason;
+    opt::OptimizeOptions o;
+    o.target_length = bbox_diagonal(set) / 6;
+    o.remesh_iterations = 2;
+    o.iterations = 5;
+    const opt::OptimizeResult r = opt::optimize_mesh(exact_copy(pr.mesh), set, doubles, o);
+    ASSERT_EQ(r.outcome, opt::OptimizeResult::Outcome::ok) << "member " << member << ": " << r.reason;
+    verify::VerifyOptions vo;
+    if (doubles) vo.conformance = verify::ConformanceMode::rounded;
+    const verify::VerifyReport rep = verify::verify_mesh(r.mesh, set, vo);
+    EXPECT_TRUE(rep.certified()) << "member " << member << ": " << rep.summary();
+    EXPECT_FALSE(r.mesh.weights.empty());
+    EXPECT_GT(r.stats.remesh.split.done, 0u);
+  }
+}
+
 }  // namespace
 }  // namespace bguard::test
