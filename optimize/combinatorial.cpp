@@ -46,12 +46,18 @@ RemeshResult remesh(const Mesh<Rational>& input, const CurveSet& curves, const R
     const std::vector<double> e = element_max_econf(mesh, basis);
     st.e_limit_start = e.empty() ? 0 : *std::max_element(e.begin(), e.end());
   }
-  double e_limit = st.e_limit_start;
   const ModelOptions mo{opt.keep_straight, opt.doubles};
   for (int it = 0; it < opt.iterations; ++it) {
     RemeshIteration ri;
+    // E_limit (App. C.2) starts at the initial max E_conf and is halved per
+    // iteration; Sec. 4.3 names it "the above dynamic threshold", i.e.
+    // E_thres, which App. C.3 clamps at 4. Unclamped it fell below 2 (the
+    // minimum of E_conf) after ~11 iterations on a B instance, every collapse
+    // and flip was then refused and splits alone took the mesh from 246 to
+    // 2,223 elements in 20 iterations.
+    const double e_limit = threshold(st.e_limit_start, it);
     ri.e_limit = e_limit;
-    ri.e_thres = threshold(st.e_limit_start, it);
+    ri.e_thres = e_limit;
     auto t0 = Clock::now();
     try {
       const MeshModel model(mesh, curves, mo);
@@ -89,7 +95,6 @@ RemeshResult remesh(const Mesh<Rational>& input, const CurveSet& curves, const R
     }
     ri.ms_geometric = ms_since(t0);
     update_targets(opt.sizing, mesh, element_max_econf(mesh, basis), ri.e_thres, targets);
-    e_limit *= 0.5;
     ri.elements = mesh.triangles.size();
     st.split += ri.split, st.collapse += ri.collapse, st.flip += ri.flip;
     st.ms_combinatorial += ri.ms_combinatorial, st.ms_geometric += ri.ms_geometric;

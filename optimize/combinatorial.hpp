@@ -7,7 +7,9 @@
 //   then the geometric optimisation of E_conf (geometric_ceres.hpp or
 //   newton_majorization.hpp) on the new mesh;
 //   then the target lengths are updated (gradation.hpp) and E_limit halved.
-// E_limit (App. C.2 "Monotonicity") starts at the initial mesh's max E_conf.
+// E_limit (App. C.2 "Monotonicity") starts at the initial mesh's max E_conf
+// and is E_thres of App. C.3 (Sec. 4.3 uses "the above dynamic threshold" as
+// the bound), so it is clamped at 4 like E_thres.
 // Not done: App. C.2's local optimisation of E_conf per operator region (a
 // speed-up the paper mentions); the global geometric phase follows every
 // iteration instead.
