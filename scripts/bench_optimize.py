@@ -10,7 +10,7 @@ median wall time over --runs, the child's CPU time, the elements before and
 after, the time per output element (cost growth) and the stats' phase times,
 as OUT/bench_optimize.json and a Markdown table.
 
-    python3 scripts/bench_optimize.py [--out out/bench_opt] [--sizes 100,1000] [--target 0.05,0.02]
+    python3 scripts/bench_optimize.py [--out out/bench_opt] [--sizes 100,1000] [--target 0.05,0.05]
                                       [--backend float] [--runs 3] [--solvers ceres,newton]
                                       [--remesh-iterations 8] [--iterations 50]
 """
@@ -49,7 +49,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default="out/bench_opt")
     ap.add_argument("--sizes", default="100,1000")
-    ap.add_argument("--target", default="0.05,0.02", help="target length per size")
+    ap.add_argument("--target", default="0.05,0.05", help="target length per size (the generated rectangle grows with the curve count, so equal L is equal density)")
     ap.add_argument("--backend", default="float")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--solvers", default="ceres,newton")
