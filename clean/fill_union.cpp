@@ -1,6 +1,7 @@
 #include "clean/fill_union.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "clean/curve_ops.hpp"
@@ -36,8 +37,8 @@ Box box_of(const Poly<Rational>& p) {
 bool overlap(const Box& a, const Box& b) { return !(a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0); }
 
 /// Two points on either side of piece k, certified (header comment).
-bool side_points(const Work& w, const std::vector<std::size_t>& live, std::size_t k, Vec2<Rational>& qp,
-                 Vec2<Rational>& qm) {
+bool side_points(const Work& w, const std::vector<std::size_t>& live, const std::vector<Box>& boxes, std::size_t k,
+                 Vec2<Rational>& qp, Vec2<Rational>& qm) {
   const HomogeneousCurve h = restricted(w.pieces[k].curve);
   auto [L, R] = bisect(h);
   const Poly<Rational> pl = euclidean_points(L);
@@ -47,8 +48,6 @@ bool side_points(const Work& w, const std::vector<std::size_t>& live, std::size_
   if (sgn(tangent.x) == 0 && sgn(tangent.y) == 0) return false;
   const Rational scale = box_size(h) / l1_norm(tangent);
   const Vec2<Rational> n = perp(tangent) * scale;
-  std::vector<Box> boxes;
-  for (std::size_t j : live) boxes.push_back(box_of(euclidean_points(restricted(w.pieces[j].curve))));
   for (int e = 3; e <= 40; ++e) {
     qp = m + n * pow2(e);
     qm = m - n * pow2(e);
@@ -70,6 +69,59 @@ bool side_points(const Work& w, const std::vector<std::size_t>& live, std::size_
     if (clear) return true;
   }
   return false;
+}
+
+/// Contribution of the edge a -> b to loop_area's winding number around q
+/// (the same half-open rule: edges crossing y = q.y to the right of q).
+int edge_crossing(const Vec2<Rational>& a, const Vec2<Rational>& b, const Vec2<Rational>& q) {
+  const bool up = a.y <= q.y && b.y > q.y, down = b.y <= q.y && a.y > q.y;
+  if (!up && !down) return 0;
+  const int o = sgn(Rational((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x)));
+  return up && o > 0 ? 1 : (down && o < 0 ? -1 : 0);
+}
+
+/// One loop's curves with their control polygons and boxes, for windings.
+struct LoopGeom {
+  std::vector<HomogeneousCurve> curves;
+  std::vector<Poly<Rational>> points;
+  std::vector<Box> boxes;
+  std::optional<Box> box;
+};
+
+/// The crossings of the homotopic polygon of h (loop_area.cpp's
+/// homotopic_polygon: sub-curves bisected until their control boxes exclude
+/// q) with the ray from q, the same half-open rule.
+std::optional<int> curve_crossings(const HomogeneousCurve& h, const Poly<Rational>& p, const Vec2<Rational>& q, int depth) {
+  const Box b = box_of(p);
+  if (b.y0 > q.y || b.y1 <= q.y || b.x1 < q.x) return 0;  // no edge crosses y = q.y right of q
+  if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1) {
+    int w = 0;
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) w += edge_crossing(p[k], p[k + 1], q);
+    return w;
+  }
+  if (depth >= 200) return std::nullopt;  // q on or extremely close to h (loop_area's default depth)
+  auto [l, r] = bisect(h);
+  const auto a = curve_crossings(l, euclidean_points(l), q, depth + 1);
+  if (!a) return std::nullopt;
+  const auto c = curve_crossings(r, euclidean_points(r), q, depth + 1);
+  if (!c) return std::nullopt;
+  return *a + *c;
+}
+
+/// loop_area's winding_number(q, chain), the same number, curve by curve:
+/// the polygon's edges are the curves' own (each sub-curve's last point
+/// starts the next), so the sum of crossings splits over the curves; a
+/// curve whose box lies wholly above, below or left of q contributes none.
+std::optional<int> loop_winding(const Vec2<Rational>& q, const LoopGeom& g) {
+  int w = 0;
+  for (std::size_t i = 0; i < g.curves.size(); ++i) {
+    const Box& b = g.boxes[i];
+    if (b.y0 > q.y || b.y1 <= q.y || b.x1 < q.x) continue;
+    const auto r = curve_crossings(g.curves[i], g.points[i], q, 0);
+    if (!r) return std::nullopt;
+    w += *r;
+  }
+  return w;
 }
 
 }  // namespace
@@ -105,14 +157,35 @@ void union_filled_loops(Work& w) {
   }
   if (to_classify.empty()) return;
   const std::vector<std::size_t> live = w.live();
+  // Control-point boxes of the live pieces (for side_points' local checks)
+  // and of each loop: a closed chain inside a box that excludes q has
+  // winding number 0 around q (each curve lies in its control hull, so the
+  // chain is null-homotopic in the plane minus q), exactly, without
+  // subdividing it.
+  std::vector<Box> boxes;
+  for (std::size_t j : live) boxes.push_back(box_of(euclidean_points(restricted(w.pieces[j].curve))));
+  std::vector<LoopGeom> geom(curves.size());
+  for (std::size_t l = 0; l < curves.size(); ++l) {
+    LoopGeom& g = geom[l];
+    g.curves = curves[l];
+    for (const auto& h : curves[l]) {
+      g.points.push_back(euclidean_points(h));
+      const Box b = box_of(g.points.back());
+      g.boxes.push_back(b);
+      if (!g.box) g.box = b;
+      else g.box = Box{std::min(g.box->x0, b.x0), std::min(g.box->y0, b.y0), std::max(g.box->x1, b.x1),
+                       std::max(g.box->y1, b.y1)};
+    }
+  }
+  auto outside = [](const Box& b, const Vec2<Rational>& q) { return q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1; };
   const std::size_t shapes = std::max<std::size_t>(1, w.shape_rules.size());
   // The shape seen at q: the last one (painted on top, SVG document order)
   // whose fill rule fills its winding there, -1 for none.
   auto top_shape = [&](const Vec2<Rational>& q, long& top) -> bool {
     std::vector<int> wn(shapes, 0);
     for (std::size_t l = 0; l < w.loops.size(); ++l) {
-      if (curves[l].empty()) continue;
-      const std::optional<int> r = winding_number(q, curves[l]);
+      if (curves[l].empty() || outside(*geom[l].box, q)) continue;
+      const std::optional<int> r = loop_winding(q, geom[l]);
       if (!r) return false;
       wn[w.loops[l].shape] += *r;
     }
@@ -124,7 +197,7 @@ void union_filled_loops(Work& w) {
   for (std::size_t k : to_classify) {
     Vec2<Rational> qp, qm;
     long tp = -1, tm = -1;
-    if (!side_points(w, live, k, qp, qm) || !top_shape(qp, tp) || !top_shape(qm, tm)) {
+    if (!side_points(w, live, boxes, k, qp, qm) || !top_shape(qp, tp) || !top_shape(qm, tm)) {
       w.note(w.change("union", "union_undecided", k,
                       "the windings on its two sides could not be certified (no clear side points within 2^-40 of "
                       "its size); role kept"));

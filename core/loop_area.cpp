@@ -140,9 +140,13 @@ std::optional<int> winding_number(const Vec2<Rational>& q, const std::vector<Hom
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const auto& a = poly[i];
     const auto& b = poly[(i + 1) % poly.size()];
+    // Only edges crossing the line y = q.y matter; the orientation (two
+    // rational products) is computed for those alone.
+    const bool up = a.y <= q.y && b.y > q.y, down = b.y <= q.y && a.y > q.y;
+    if (!up && !down) continue;
     const int o = sgn(Rational((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x)));
-    if (a.y <= q.y && b.y > q.y && o > 0) ++w;
-    else if (b.y <= q.y && a.y > q.y && o < 0) --w;
+    if (up && o > 0) ++w;
+    else if (down && o < 0) --w;
   }
   return w;
 }

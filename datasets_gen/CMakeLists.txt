@@ -7,3 +7,7 @@ target_link_libraries(bguard_datasets PUBLIC bguard_core)
 target_compile_options(bguard_datasets PRIVATE -ffp-contract=off)
 find_package(Threads REQUIRED)
 target_link_libraries(bguard_datasets PUBLIC Threads::Threads)
+# clip art (issue 13): the openclipart conversion and the clipart-like generator (datasets_gen/clipart.hpp).
+add_library(bguard_clipart STATIC clipart.cpp clipart_like.cpp)
+target_link_libraries(bguard_clipart PUBLIC bguard_datasets bguard_clean)
+target_compile_options(bguard_clipart PRIVATE -ffp-contract=off)

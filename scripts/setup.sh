@@ -1,9 +1,19 @@
 #!/usr/bin/env bash
 # Installs every dependency bguard needs (Debian packages + PyPI) and builds it.
 # Idempotent: packages already present are not reinstalled; the build is incremental.
-# Usage: scripts/setup.sh [--no-build]
+# Usage: scripts/setup.sh [--no-build] [--with-openclipart]
+#   --with-openclipart: also install the Debian package openclipart-svg (the real clip art of
+#                       `bguard gen clipart`, docs/datasets.md; on request only, never in CI)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+NO_BUILD=0; WITH_OPENCLIPART=0
+for a in "$@"; do
+  case "$a" in
+    --no-build) NO_BUILD=1 ;;
+    --with-openclipart) WITH_OPENCLIPART=1 ;;
+    *) echo "usage: scripts/setup.sh [--no-build] [--with-openclipart]" >&2; exit 2 ;;
+  esac
+done
 
 DEB_PACKAGES=(
   build-essential cmake ninja-build pkg-config
@@ -37,7 +47,8 @@ if [ -f reports/requirements.txt ]; then
   fi
 fi
 
-[ "${1:-}" = "--no-build" ] && exit 0
+[ "$WITH_OPENCLIPART" = 1 ] && bash scripts/fetch_openclipart.sh
+[ "$NO_BUILD" = 1 ] && exit 0
 
 BUILD_TYPE="${BGUARD_BUILD_TYPE:-Release}"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" >/dev/null

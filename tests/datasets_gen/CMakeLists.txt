@@ -1,4 +1,4 @@
-add_executable(test_datasets_gen test_determinism.cpp test_proofs.cpp test_cli_gen.cpp)
+add_executable(test_datasets_gen test_determinism.cpp test_proofs.cpp test_cli_gen.cpp test_cli_clipart.cpp)
 target_link_libraries(test_datasets_gen PRIVATE bguard_datasets GTest::gtest_main)
 target_compile_definitions(test_datasets_gen PRIVATE BGUARD_BINARY="$<TARGET_FILE:bguard>")
 add_dependencies(test_datasets_gen bguard)
