@@ -469,7 +469,6 @@ std::string clipart_summary_text(const ClipartSummary& s) {
     std::snprintf(buf, sizeof buf, "not started (time budget spent): %zu files\n", s.not_started);
     t += buf;
   }
-  t += buf;
   t += "rejected by reason:\n";
   for (const auto& [k, n] : s.rejected_by_reason) t += "  " + std::to_string(n) + " x " + k + "\n";
   t += "clean-up changes by kind:\n";

@@ -36,7 +36,7 @@ def run(cmd, timeout=600):
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
         return p.returncode, p.stdout + p.stderr, time.monotonic() - t0
     except subprocess.TimeoutExpired:
-        return -9, "timeout after %d s" % timeout, time.monotonic() - t0
+        return -9, "timeout after %s s" % timeout, time.monotonic() - t0
 
 
 def glyph_count(binary, font):
@@ -102,7 +102,7 @@ def main():
     t1 = time.monotonic()
     code, msg, _ = run([a.bin, "bench", "run", "--datasets", os.path.join(a.out, "clean"), "--out", bench,
                         "--backends", "exact", "--jobs", str(a.jobs), "--timeout", str(a.timeout),
-                        "--save-meshes", "0", "--no-progress"], timeout=10 ** 7)
+                        "--save-meshes", "0", "--no-progress"], timeout=None)
     bench_s = time.monotonic() - t1
     if code not in (0, 4):
         print(msg)
@@ -162,7 +162,7 @@ def main():
     for e in s["exceptions"][:50]:
         print("    glyph %d: %s" % (e["glyph"], json.dumps({k: v for k, v in e.items() if k != "glyph"})))
     t = s["time_s"]
-    print("  time: import + clean %.0f s wall (import %.0f s, clean %.0f s CPU-side); bench %.0f s wall "
+    print("  time: import + clean %.0f s wall (per-glyph wall summed: import %.0f s, clean %.0f s); bench %.0f s wall "
           "(mesh %.1f s, median %.1f ms; verify %.1f s, median %.1f ms)" %
           (t["import_clean_wall"], t["import_total"], t["clean_total"], t["bench_wall"], t["mesh_total"],
            t["mesh_median_ms"] or 0, t["verify_total"], t["verify_median_ms"] or 0))
