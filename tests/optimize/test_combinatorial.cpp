@@ -307,7 +307,7 @@ void remesh_and_verify(const CurveSet& set, opt::OptimizeOptions o) {
   constexpr bool doubles = std::is_same_v<typename B::FT, double>;
   PipelineOptions po;
   po.construction = V::construction;
-  PipelineResult<typename B::FT> pr = run_pipeline<B>(set, po);
+  PipelineResult<typename B::MeshFT> pr = run_pipeline<B>(set, po);
   ASSERT_TRUE(pr.ok) << pr.reason;
   const Mesh<R> in = exact_copy(pr.mesh);
   const opt::OptimizeResult r = opt::optimize_mesh(in, set, doubles, o);
@@ -379,7 +379,7 @@ TYPED_TEST(RemeshRational, Fig7WeightVectorsAreCertified) {
   for (std::size_t member = 1; member < 5; ++member) {  // member 0: unit weights (polynomial)
     const CurveSet set = gen::generate_instance(gp, member).set;
     ASSERT_FALSE(set.curves[0].is_polynomial());
-    PipelineResult<typename B::FT> pr = run_pipeline<B>(set, PipelineOptions{});
+    PipelineResult<typename B::MeshFT> pr = run_pipeline<B>(set, PipelineOptions{});
     ASSERT_TRUE(pr.ok) << pr.reason;
     opt::OptimizeOptions o;
     o.target_length = bbox_diagonal(set) / 6;
