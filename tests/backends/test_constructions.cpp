@@ -12,6 +12,7 @@
 #include "core/curve_io.hpp"
 #include "datasets_gen/named.hpp"
 #include "tests/backends/backend_types.hpp"
+#include "tests/backends/pipeline_oracle.hpp"
 #include "verify/verify_mesh.hpp"
 
 namespace bguard::test {
@@ -23,14 +24,6 @@ TYPED_TEST_SUITE(ConstructionTest, AllVariants, VariantName);
 
 const std::string kFixtures = std::string(BGUARD_SOURCE_DIR) + "/tests/fixtures/";
 
-/// The verifier's verdict on a pipeline result (the oracle).
-template <class FT>
-verify::VerifyReport certify(const PipelineResult<FT>& r, const CurveSet& set) {
-  verify::VerifyOptions vo;
-  vo.quality = false;
-  if (!std::is_same_v<FT, Rational>) vo.conformance = verify::ConformanceMode::rounded;
-  return verify::verify_mesh(exact_copy(r.mesh), set, vo);
-}
 
 bool any_rational(const CurveSet& set) {
   for (const auto& c : set.curves)

@@ -10,6 +10,7 @@
 #include "backends/pipeline.hpp"
 #include "datasets_gen/named.hpp"
 #include "tests/backends/backend_types.hpp"
+#include "tests/backends/pipeline_oracle.hpp"
 #include "verify/verify_mesh.hpp"
 
 namespace bguard::test {
@@ -93,13 +94,6 @@ PipelineResult<typename T::Backend::MeshFT> run(const CurveSet& set) {
   return run_pipeline<typename T::Backend>(set, opt);
 }
 
-template <class FT>
-verify::VerifyReport certify(const PipelineResult<FT>& r, const CurveSet& set) {
-  verify::VerifyOptions vo;
-  vo.quality = false;
-  if (!std::is_same_v<FT, Rational>) vo.conformance = verify::ConformanceMode::rounded;
-  return verify::verify_mesh(exact_copy(r.mesh), set, vo);
-}
 
 /// A named stage counter summed over the stages.
 std::size_t total(const PipelineStats& s, const char* counter) {

@@ -20,6 +20,7 @@
 #include "core/curve_io.hpp"
 #include "datasets_gen/named.hpp"
 #include "tests/backends/backend_types.hpp"
+#include "tests/backends/pipeline_oracle.hpp"
 #include "verify/verify_mesh.hpp"
 
 namespace bguard::test {
@@ -40,13 +41,6 @@ PipelineResult<typename T::Backend::MeshFT> run(const CurveSet& set, const std::
   return run_pipeline<typename T::Backend>(set, opt);
 }
 
-template <class FT>
-verify::VerifyReport certify(const PipelineResult<FT>& r, const CurveSet& set) {
-  verify::VerifyOptions vo;
-  vo.quality = false;
-  if (!std::is_same_v<FT, Rational>) vo.conformance = verify::ConformanceMode::rounded;
-  return verify::verify_mesh(exact_copy(r.mesh), set, vo);
-}
 
 Rational orient(const Q& a, const Q& b, const Q& c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 

@@ -10,23 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/file_io.hpp"
+#include "tests/run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct CmdResult {
-  int code;
-  std::string out;
-};
-CmdResult run(const std::string& args) {
-  const std::string cmd = std::string(BGUARD_BINARY) + " gen " + args + " 2>&1";
-  FILE* f = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, f)) out.append(buf, n);
-  const int st = pclose(f);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+using bguard::test::CmdResult;
+CmdResult run(const std::string& args) { return bguard::test::run_command(std::string(BGUARD_BINARY) + " gen " + args); }
 fs::path tmp(const std::string& tag) {
   const fs::path p = fs::temp_directory_path() / ("bguard_gen_cli_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
