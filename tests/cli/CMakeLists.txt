@@ -4,3 +4,4 @@ target_compile_definitions(test_cli PRIVATE BGUARD_BINARY="$<TARGET_FILE:bguard>
 add_dependencies(test_cli bguard)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(test_cli PRIVATE ${CMAKE_SOURCE_DIR})  # tests/run_command.hpp

@@ -5,6 +5,8 @@
 // meshed on the exact backend and certified, and bad input refused.
 #include <gtest/gtest.h>
 
+#include "tests/run_command.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -19,20 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
+using CliRun = bguard::test::CmdResult;
 
 CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = "ulimit -v 4194304; timeout 120 " + std::string(BGUARD_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return bguard::test::run_command("ulimit -v 4194304; timeout 120 " + std::string(BGUARD_BINARY) + " " + args);
 }
 
 std::string slurp(const fs::path& p) {

@@ -3,6 +3,8 @@
 // both backends and certified by `bguard verify`.
 #include <gtest/gtest.h>
 
+#include "tests/run_command.hpp"
+
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -15,24 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-  double seconds = 0;
-};
+using CliRun = bguard::test::CmdResult;
 
 /// Runs bguard under a 2 GiB address-space limit and a 60 s timeout.
 CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = "ulimit -v 2097152; timeout 60 " + std::string(BGUARD_BINARY) + " " + args + " 2>&1";
-  const auto t0 = std::chrono::steady_clock::now();
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  return bguard::test::run_command("ulimit -v 2097152; timeout 60 " + std::string(BGUARD_BINARY) + " " + args);
 }
 
 constexpr int kOk = 0, kInvalidInput = 3;

@@ -1,6 +1,8 @@
 // `bguard mesh` on bad input: a clear message naming the file, the curve and
 // the reason, the documented exit code, no crash and no (partial) output file.
 #include <gtest/gtest.h>
+
+#include "tests/run_command.hpp"
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -14,21 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout + stderr
-};
+using CliRun = bguard::test::CmdResult;
 
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(BGUARD_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+CliRun run(const std::string& args) { return bguard::test::run_command(std::string(BGUARD_BINARY) + " " + args); }
 
 class MeshCli : public ::testing::Test {
  protected:

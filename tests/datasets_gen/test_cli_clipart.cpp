@@ -47,10 +47,10 @@ TEST(GenClipartCli, GoodAndBadFilesBecomeRows) {
                              std::string(kHead) + "<text>&x;</text></svg>");
   write(src / "strokeonly.svg", std::string(kHead) + "<path d='M 0 0 L 5 5' fill='none' stroke='black'/></svg>");
   const CmdResult r = run("gen clipart --source " + src.string() + " --out " + out.string() + " --jobs 2 --quiet");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("files: 9; converted and cleaned: 3 (2 polynomial, 1 with rational arcs); rejected: 6"),
-            std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("time per file (import + clean-up): median"), std::string::npos) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("files: 9; converted and cleaned: 3 (2 polynomial, 1 with rational arcs); rejected: 6"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("time per file (import + clean-up): median"), std::string::npos) << r.output;
   const auto m = nlohmann::json::parse(bguard::read_file((out / "manifest.json").string()));
   EXPECT_EQ(m["format"], "bguard-clipart-manifest");
   ASSERT_EQ(m["files"].size(), 9u);
@@ -86,9 +86,9 @@ TEST(GenClipartCli, GoodAndBadFilesBecomeRows) {
   // Every written instance meshes and is certified (exact).
   for (const char* f : {"poly/squares.json", "poly/squares_2.json", "rational/circle.json"}) {
     const CmdResult mr = run("mesh " + (out / f).string() + " -o " + (out / "m.json").string() + " --backend exact");
-    ASSERT_EQ(mr.code, 0) << f << ": " << mr.out;
+    ASSERT_EQ(mr.code, 0) << f << ": " << mr.output;
     const CmdResult vr = run("verify " + (out / "m.json").string() + " --curves " + (out / f).string());
-    EXPECT_EQ(vr.code, 0) << f << ": " << vr.out;
+    EXPECT_EQ(vr.code, 0) << f << ": " << vr.output;
   }
   fs::remove_all(src);
   fs::remove_all(out);
@@ -104,7 +104,7 @@ TEST(GenClipartCli, UsageErrors) {
 TEST(GenClipartLikeCli, ManifestRecordsEveryDefectAndCleanLogsIt) {
   const fs::path out = tmp("like");
   CmdResult r = run("gen clipart-like --count 8 --seed 2 --curves 12 --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
   const auto m = nlohmann::json::parse(bguard::read_file((out / "manifest.json").string()));
   EXPECT_EQ(m["format"], "bguard-clipart-like-manifest");
   ASSERT_EQ(m["instances"].size(), 8u);
@@ -113,8 +113,8 @@ TEST(GenClipartLikeCli, ManifestRecordsEveryDefectAndCleanLogsIt) {
     const fs::path in = out / inst["file"].get<std::string>();
     const CmdResult c = run("clean " + in.string() + " -o " + (out / "c.json").string() + " --log " +
                             (out / "log.json").string() + " --fill-rule " + inst["fill_rule"].get<std::string>());
-    ASSERT_EQ(c.code, 0) << in << ": " << c.out;
-    EXPECT_NE(c.out.find("input check (BG Sec. 3.1) after: passed"), std::string::npos) << c.out;
+    ASSERT_EQ(c.code, 0) << in << ": " << c.output;
+    EXPECT_NE(c.output.find("input check (BG Sec. 3.1) after: passed"), std::string::npos) << c.output;
     const auto log = nlohmann::json::parse(bguard::read_file((out / "log.json").string()));
     ASSERT_EQ(inst["defects"].size(), 3u);
     for (const auto& d : inst["defects"]) {

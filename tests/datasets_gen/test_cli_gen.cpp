@@ -28,13 +28,13 @@ TEST(GenCli, ListNamesEveryDataset) {
   const CmdResult r = run("--list");
   EXPECT_EQ(r.code, 0);
   for (const char* n : {"A", "B", "C", "D", "sweep-1000", "bg-fig16", "bg-fig19", "rbg-fig8", "rbg-fig9-gear", "rbg-fig10"})
-    EXPECT_NE(r.out.find(n), std::string::npos) << n;
+    EXPECT_NE(r.output.find(n), std::string::npos) << n;
 }
 
 TEST(GenCli, WritesInstancesManifestAndStats) {
   const fs::path d = tmp("abcd");
   CmdResult r = run("ABCD --count 2 --seed 5 --out " + d.string());
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
   for (const char* ds : {"A", "B", "C", "D"}) {
     const auto m = nlohmann::json::parse(bguard::read_file((d / ds / "manifest.json").string()));
     EXPECT_EQ(m["dataset"], ds);
@@ -45,10 +45,10 @@ TEST(GenCli, WritesInstancesManifestAndStats) {
     EXPECT_TRUE(fs::exists(d / ds / m["instances"][1]["file"].get<std::string>()));
   }
   r = run("--stats " + d.string());
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("2 of 2 instances have corners"), std::string::npos) << r.out;  // A
-  EXPECT_NE(r.out.find("0 of 2 instances have corners"), std::string::npos) << r.out;  // B
-  EXPECT_NE(r.out.find("4: "), std::string::npos) << r.out;                              // D valence 4
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 of 2 instances have corners"), std::string::npos) << r.output;  // A
+  EXPECT_NE(r.output.find("0 of 2 instances have corners"), std::string::npos) << r.output;  // B
+  EXPECT_NE(r.output.find("4: "), std::string::npos) << r.output;                              // D valence 4
   fs::remove_all(d);
 }
 
@@ -72,8 +72,8 @@ TEST(GenCli, BadArgumentsFailClearly) {
   };
   for (const auto& c : cases) {
     const CmdResult r = run(c.args);
-    EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.out;
-    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
+    EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
   }
   EXPECT_FALSE(fs::exists(d));
 }
