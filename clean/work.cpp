@@ -101,4 +101,16 @@ std::string curve_label(const Work& w, std::size_t piece) {
   return s;
 }
 
+std::vector<InputLoop> input_loops(const ImportResult& ir) {
+  std::vector<InputLoop> loops;
+  for (const ImportedLoop& l : ir.loops) {
+    if (l.curves == 0) continue;
+    InputLoop L;
+    L.shape = l.shape;
+    for (std::size_t k = 0; k < l.curves; ++k) L.curves.push_back(l.first_curve + k);
+    loops.push_back(std::move(L));
+  }
+  return loops;
+}
+
 }  // namespace bguard::clean

@@ -56,6 +56,10 @@ struct InputLoop {
   std::size_t shape = 0;
 };
 
+/// The loops of an import (core/outline.hpp) as clean-up input loops; empty
+/// loops (shapes that imported no curve) are left out.
+std::vector<InputLoop> input_loops(const ImportResult& ir);
+
 struct CleanOptions {
   /// Geometric changes (chords over irregular parameters and zero-angle
   /// corners, the snap of certified rounding at crossings) are at most this

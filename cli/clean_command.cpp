@@ -88,13 +88,7 @@ int run_clean(int argc, char** argv) {
         throw InputError(input, -1, "",
                          notes.lines().front() + " (bguard import svg reports and leaves such parts out)");
       for (const Shape& s : shapes) rules.push_back(s.rule);
-      for (const ImportedLoop& l : ir.loops) {
-        if (l.curves == 0) continue;
-        clean::InputLoop L;
-        L.shape = l.shape;
-        for (std::size_t k = 0; k < l.curves; ++k) L.curves.push_back(l.first_curve + k);
-        loops.push_back(std::move(L));
-      }
+      loops = clean::input_loops(ir);
       set = std::move(ir.set);
     } else {
       set = read_curves(input);

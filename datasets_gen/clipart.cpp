@@ -81,13 +81,7 @@ void read_input(const std::string& svg, CurveSet& set, std::vector<clean::InputL
   notes.merge(ir.notes);
   for (const auto& [kind, e] : notes.kinds) row.notes[kind] = e.count;
   for (const Shape& s : shapes) rules.push_back(s.rule);
-  for (const ImportedLoop& l : ir.loops) {
-    if (l.curves == 0) continue;
-    clean::InputLoop L;
-    L.shape = l.shape;
-    for (std::size_t k = 0; k < l.curves; ++k) L.curves.push_back(l.first_curve + k);
-    loops.push_back(std::move(L));
-  }
+  loops = clean::input_loops(ir);
   set = std::move(ir.set);
 }
 
