@@ -21,13 +21,14 @@ and median per glyph). Prints the figures.
 import argparse
 import json
 import os
-import re
 import statistics
 import subprocess
 import sys
 import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
+
+from clean_glyphs import glyph_count  # the font's glyph count, read from bguard import font (scripts/)
 
 
 def run(cmd, timeout=600):
@@ -37,14 +38,6 @@ def run(cmd, timeout=600):
         return p.returncode, p.stdout + p.stderr, time.monotonic() - t0
     except subprocess.TimeoutExpired:
         return -9, "timeout after %s s" % timeout, time.monotonic() - t0
-
-
-def glyph_count(binary, font):
-    _, out, _ = run([binary, "import", "font", font, "--glyph", "gid:999999999", "-o", os.devnull])
-    m = re.search(r"beyond the font's (\d+) glyphs", out)
-    if not m:
-        sys.exit("cannot read the glyph count: " + out)
-    return int(m.group(1))
 
 
 def prepare(binary, font, out, g, timeout):
