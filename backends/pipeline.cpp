@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "backends/bisect_until_guardable.hpp"
@@ -313,9 +314,8 @@ class Mesher {
         // Any rectangle strictly around the envelopes will do: the simplest
         // rationals between 5% and 10% margin (issue 10: short numbers).
         const FT half = margin / FT(2);
-        auto simplest = [](const FT& a, const FT& b) { return FT::simplest_between(a, b); };
-        rect_ = {V(simplest(rect_[0].x, FT(lo.x - half)), simplest(rect_[0].y, FT(lo.y - half))),
-                 V(simplest(FT(hi.x + half), rect_[1].x), simplest(FT(hi.y + half), rect_[1].y))};
+        rect_ = {V(B::between(rect_[0].x, FT(lo.x - half)), B::between(rect_[0].y, FT(lo.y - half))),
+                 V(B::between(FT(hi.x + half), rect_[1].x), B::between(FT(hi.y + half), rect_[1].y))};
       }
       const std::size_t c0 = vertex_id(rect_[0]), c1 = vertex_id(V(rect_[1].x, rect_[0].y)), c2 = vertex_id(rect_[1]),
                         c3 = vertex_id(V(rect_[0].x, rect_[1].y));
@@ -331,7 +331,7 @@ class Mesher {
       // the rectangle (Fig. 19's float failure was such a sliver, thinner
       // than an ulp at its far end).
       Step3Refinement crit;
-      const double rad = opt_.step3.angle_degrees() * 3.14159265358979323846 / 180;
+      const double rad = opt_.step3.angle_degrees() * std::numbers::pi / 180;
       crit.min_sin2 = rational_from_double(std::sin(rad) * std::sin(rad));  // the exact bound is this rational
       const Rational size = opt_.step3.size_value();
       crit.max_edge2 = size * size;

@@ -21,19 +21,6 @@ int sign_of(const InlineRational& v) { return v.sign(); }
 
 using I = CGAL::Interval_nt<false>;
 
-/// An enclosing double interval of q. mpq_get_d truncates toward zero, so q
-/// lies between that double and its neighbour away from zero; this is several
-/// times cheaper than CGAL::to_interval's MPFR rounding, which is kept for
-/// values outside the double range.
-std::pair<double, double> enclose(const Rational& q) {
-  const double d = q.get_d();
-  if (!std::isfinite(d) || std::fabs(d) > 1e300) return CGAL::to_interval(q);
-  const int s = sgn(q);
-  if (s == 0) return {0.0, 0.0};
-  return s > 0 ? std::make_pair(d, std::nextafter(d, HUGE_VAL)) : std::make_pair(std::nextafter(d, -HUGE_VAL), d);
-}
-
-I interval(const Rational& q) { return I(enclose(q)); }
 I interval(const InlineRational& q) { return I(q.interval()); }
 
 /// Sign of an interval, or 2 when it contains zero but is not exactly zero.

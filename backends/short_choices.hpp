@@ -91,12 +91,6 @@ inline std::size_t bits(const Vec2<Rational>& p) {
   };
   return std::max(b(p.x), b(p.y));
 }
-inline std::size_t bits(const Vec2<InlineRational>& p) {
-  auto b = [](const InlineRational& q) {
-    const Rational r = q.rational();
-    return std::max(mpz_sizeinbase(r.get_num_mpz_t(), 2), mpz_sizeinbase(r.get_den_mpz_t(), 2));
-  };
-  return std::max(b(p.x), b(p.y));
-}
+inline std::size_t bits(const Vec2<InlineRational>& p) { return std::max(p.x.bits(), p.y.bits()); }
 
 }  // namespace bguard::short_choice

@@ -39,13 +39,9 @@ inline bool short_denominators(std::initializer_list<const Vec2<Rational>*> pts,
     if (mpz_size(p->x.get_den_mpz_t()) > limbs || mpz_size(p->y.get_den_mpz_t()) > limbs) return false;
   return true;
 }
-/// InlineRational: inline values have denominators below 2^126 (two limbs).
 inline bool short_denominators(std::initializer_list<const Vec2<InlineRational>*> pts, std::size_t limbs = 4) {
   for (const auto* p : pts)
-    if (!p->x.is_inline() || !p->y.is_inline()) {
-      if (mpz_size(p->x.rational().get_den_mpz_t()) > limbs || mpz_size(p->y.rational().get_den_mpz_t()) > limbs)
-        return false;
-    }
+    if (p->x.denominator_limbs() > limbs || p->y.denominator_limbs() > limbs) return false;
   return true;
 }
 

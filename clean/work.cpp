@@ -4,6 +4,7 @@
 #include <set>
 
 #include "clean/curve_ops.hpp"
+#include "core/svg_import.hpp"
 
 namespace bguard::clean {
 
@@ -101,16 +102,23 @@ std::string curve_label(const Work& w, std::size_t piece) {
   return s;
 }
 
-std::vector<InputLoop> input_loops(const ImportResult& ir) {
-  std::vector<InputLoop> loops;
+SvgCleanInput read_svg_for_clean(const std::string& path) {
+  SvgCleanInput in;
+  const std::vector<Shape> shapes = read_svg_shapes(path, SvgOptions{}, in.notes);
+  OutlineOptions oo;
+  oo.run_input_checks = false;
+  ImportResult ir = outline_to_curves(shapes, path, oo);
+  in.notes.merge(ir.notes);
+  for (const Shape& s : shapes) in.rules.push_back(s.rule);
   for (const ImportedLoop& l : ir.loops) {
     if (l.curves == 0) continue;
     InputLoop L;
     L.shape = l.shape;
     for (std::size_t k = 0; k < l.curves; ++k) L.curves.push_back(l.first_curve + k);
-    loops.push_back(std::move(L));
+    in.loops.push_back(std::move(L));
   }
-  return loops;
+  in.set = std::move(ir.set);
+  return in;
 }
 
 }  // namespace bguard::clean

@@ -56,9 +56,19 @@ struct InputLoop {
   std::size_t shape = 0;
 };
 
-/// The loops of an import (core/outline.hpp) as clean-up input loops; empty
-/// loops (shapes that imported no curve) are left out.
-std::vector<InputLoop> input_loops(const ImportResult& ir);
+/// An SVG's filled shapes as clean-up input, in the fill mode of `bguard
+/// import svg` (docs/formats.md, "SVG"): the curves (not checked yet: the
+/// clean-up's output is), one loop per imported closed subpath (shapes
+/// that imported no curve have none), each shape's fill rule, and the
+/// import's notes (what was not read, e.g. strokes). Bad files throw
+/// InputError as read_svg_shapes() does.
+struct SvgCleanInput {
+  CurveSet set;
+  std::vector<InputLoop> loops;
+  std::vector<FillRule> rules;
+  ImportNotes notes;
+};
+SvgCleanInput read_svg_for_clean(const std::string& path);
 
 struct CleanOptions {
   /// Geometric changes (chords over irregular parameters and zero-angle

@@ -78,18 +78,13 @@ int run_clean(int argc, char** argv) {
   const auto read_input = [&] {
     if (has_svg_extension(input)) {
       // The SVG's shapes with their own fill rules (one shape per element).
-      ImportNotes notes;
-      const std::vector<Shape> shapes = read_svg_shapes(input, SvgOptions{}, notes);
-      OutlineOptions oo;
-      oo.run_input_checks = false;
-      ImportResult ir = outline_to_curves(shapes, input, oo);
-      notes.merge(ir.notes);
-      if (notes.has_warnings())
+      clean::SvgCleanInput in = clean::read_svg_for_clean(input);
+      if (in.notes.has_warnings())
         throw InputError(input, -1, "",
-                         notes.lines().front() + " (bguard import svg reports and leaves such parts out)");
-      for (const Shape& s : shapes) rules.push_back(s.rule);
-      loops = clean::input_loops(ir);
-      set = std::move(ir.set);
+                         in.notes.lines().front() + " (bguard import svg reports and leaves such parts out)");
+      set = std::move(in.set);
+      loops = std::move(in.loops);
+      rules = std::move(in.rules);
     } else {
       set = read_curves(input);
       loops = clean::find_input_loops(set);

@@ -4,6 +4,7 @@
 
 #include <CGAL/mpq_class.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <climits>
 #include <stdexcept>
@@ -165,6 +166,21 @@ Rational InlineRational::rational() const {
 double InlineRational::get_d() const {
   if (big_) return big_->get_d();
   return double(n_) / double(d_);
+}
+
+std::size_t InlineRational::bits() const {
+  if (big_) return std::max(mpz_sizeinbase(big_->get_num_mpz_t(), 2), mpz_sizeinbase(big_->get_den_mpz_t(), 2));
+  auto width = [](u128 m) -> std::size_t {
+    const auto hi = static_cast<std::uint64_t>(m >> 64), lo = static_cast<std::uint64_t>(m);
+    if (hi) return 128 - std::size_t(__builtin_clzll(hi));
+    return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 1;  // mpz_sizeinbase(0) is 1
+  };
+  return std::max(width(u128(n_ < 0 ? -n_ : n_)), width(u128(d_)));
+}
+
+std::size_t InlineRational::denominator_limbs() const {
+  if (big_) return mpz_size(big_->get_den_mpz_t());
+  return (u128(d_) >> 64) ? 2 : 1;
 }
 
 double InlineRational::nearest() const {

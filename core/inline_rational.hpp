@@ -74,9 +74,12 @@ class InlineRational {
 
   /// The value as a GMP rational.
   Rational rational() const;
-  explicit operator Rational() const { return rational(); }
   /// Whether the value is held inline (for tests and statistics).
   bool is_inline() const { return big_ == nullptr; }
+  /// Bits of the longer of numerator and denominator (without converting).
+  std::size_t bits() const;
+  /// 64-bit limbs of the denominator (without converting; at most 2 inline).
+  std::size_t denominator_limbs() const;
 
   /// An approximating double (display, filters); nearest() when exactness matters.
   double get_d() const;
@@ -245,7 +248,6 @@ inline constexpr bool is_exact_number_v = std::is_same_v<T, Rational> || std::is
 inline double to_double(const InlineRational& q) { return q.get_d(); }
 inline double nearest_double(const InlineRational& q) { return q.nearest(); }
 inline std::string rational_to_string(const InlineRational& q) { return rational_to_string(q.rational()); }
-inline Rational to_rational(const InlineRational& q) { return q.rational(); }
 
 // number_cast (core/vec2.hpp): exact between the rational types, nearest into double.
 template <> inline double number_cast<double, InlineRational>(const InlineRational& v) { return v.nearest(); }

@@ -68,22 +68,6 @@ std::string reason_class(const std::string& why) {
   return "other";
 }
 
-void read_input(const std::string& svg, CurveSet& set, std::vector<clean::InputLoop>& loops, std::vector<FillRule>& rules,
-                ClipartRow& row) {
-  // The fill mode of `bguard import svg`: the filled regions with their own
-  // rules; what is not read (strokes, ...) is a note, never mis-read
-  // (docs/formats.md, "SVG").
-  ImportNotes notes;
-  const std::vector<Shape> shapes = read_svg_shapes(svg, SvgOptions{}, notes);
-  OutlineOptions oo;
-  oo.run_input_checks = false;
-  ImportResult ir = outline_to_curves(shapes, svg, oo);
-  notes.merge(ir.notes);
-  for (const auto& [kind, e] : notes.kinds) row.notes[kind] = e.count;
-  for (const Shape& s : shapes) rules.push_back(s.rule);
-  loops = clean::input_loops(ir);
-  set = std::move(ir.set);
-}
 
 json row_json(const ClipartRow& r) {
   json e;
@@ -198,12 +182,12 @@ ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_p
     row.reason_class = reason_class(why);
   };
   try {
-    CurveSet set;
-    std::vector<clean::InputLoop> loops;
-    std::vector<FillRule> rules;
-    read_input(svg, set, loops, rules, row);
-    row.curves_in = set.curves.size();
-    const clean::CleanResult r = clean::clean_curves(set, loops, rules);
+    // The fill mode of `bguard import svg`: the filled regions with their
+    // own rules; what is not read (strokes, ...) is a note, never mis-read.
+    const clean::SvgCleanInput in = clean::read_svg_for_clean(svg);
+    for (const auto& [kind, e] : in.notes.kinds) row.notes[kind] = e.count;
+    row.curves_in = in.set.curves.size();
+    const clean::CleanResult r = clean::clean_curves(in.set, in.loops, in.rules);
     row.changes = r.counts;
     row.violations_before = r.violations_before;
     if (!r.passes_after) {

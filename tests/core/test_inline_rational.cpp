@@ -3,6 +3,7 @@
 // (2^126) as well as the short dyadics and quotients the exact backend makes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -57,7 +58,12 @@ TEST(InlineRational, ArithmeticMatchesGmpExactly) {
       const InlineRational p = a * b;
       ASSERT_EQ(p.rational(), Rational(x * y)) << x << " * " << y;
       (p.is_inline() ? inline_results : heap_results) += 1;
-      if (y != 0) ASSERT_EQ((a / b).rational(), Rational(x / y)) << x << " / " << y;
+      const Rational xy = x * y;
+      ASSERT_EQ(p.bits(), std::max(mpz_sizeinbase(xy.get_num_mpz_t(), 2), mpz_sizeinbase(xy.get_den_mpz_t(), 2)));
+      ASSERT_EQ(p.denominator_limbs(), mpz_size(xy.get_den_mpz_t()));
+      if (y != 0) {
+        ASSERT_EQ((a / b).rational(), Rational(x / y)) << x << " / " << y;
+      }
       ASSERT_EQ(InlineRational::compare(a, b), cmp(x, y) < 0 ? -1 : (cmp(x, y) > 0 ? 1 : 0)) << x << " ? " << y;
       ASSERT_EQ(a == b, x == y);
     }
@@ -86,12 +92,16 @@ TEST(InlineRational, DoublesAreExactAndIntervalsEnclose) {
     const auto [lo, hi] = a.interval();
     ASSERT_LE(lo, v);
     ASSERT_GE(hi, v);
-    if (a.is_inline()) ASSERT_EQ(lo, hi);  // an inline double's interval is the point itself
+    if (a.is_inline()) {
+      ASSERT_EQ(lo, hi);  // an inline double's interval is the point itself
+    }
     const InlineRational t = a / InlineRational(3);
     const auto iv = t.interval();
     ASSERT_LE(Rational(rational_from_double(iv.first)), t.rational());
     ASSERT_GE(Rational(rational_from_double(iv.second)), t.rational());
-    if (!exact_double(t.rational())) ASSERT_LT(iv.first, iv.second);
+    if (!exact_double(t.rational())) {
+      ASSERT_LT(iv.first, iv.second);
+    }
   }
 }
 
