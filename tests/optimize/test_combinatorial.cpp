@@ -248,6 +248,11 @@ TEST(CombinatorialOperators, ELimitRefusesAnOtherwiseLegalFlip) {
   std::optional<opt::MeshModel> model;
   HalfEdgeMesh h = half_edges(p.mesh, p.curves, model);
   EXPECT_EQ(opt::try_flip(h, h.om.edge_handle(h.om.find_halfedge(vh(5), vh(2))), fx.ctx), OpOutcome::refused_limit);
+  EXPECT_EQ(opt::to_mesh(h).triangles, p.mesh.triangles);  // unchanged
+  // The same flip without the limit is done (FlipThatWouldFoldIsRefusedAsIrregular): the limit alone refused it.
+  Fixture unlimited;
+  HalfEdgeMesh h2 = half_edges(p.mesh, p.curves, model);
+  EXPECT_EQ(opt::try_flip(h2, h2.om.edge_handle(h2.om.find_halfedge(vh(5), vh(2))), unlimited.ctx), OpOutcome::done);
 }
 
 TEST(Gradation, ThresholdHalvesAndClampsAtFour) {
