@@ -21,6 +21,8 @@ struct ExactBackend {
   /// which io/ and verify/ read; converted once, when the mesh is assembled.
   using MeshFT = Rational;
   static MeshFT to_mesh(const FT& v) { return v.rational(); }
+  /// The same into an existing mesh number (no temporaries: assemble() converts every coordinate).
+  static void to_mesh(const FT& v, MeshFT& out) { v.assign_to(out); }
   static constexpr const char* name = "exact";
 
   static FT from_rational(const Rational& q) { return q; }

@@ -27,6 +27,7 @@ struct FloatBackend {
   using FT = double;
   using MeshFT = double;  ///< the finished mesh's number type (exact_backend.hpp)
   static MeshFT to_mesh(const FT& v) { return v; }
+  static void to_mesh(const FT& v, MeshFT& out) { out = v; }
   static constexpr const char* name = "float";
 
   static FT from_rational(const Rational& q) { return nearest_double(q); }

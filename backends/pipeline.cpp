@@ -506,14 +506,25 @@ class Mesher {
     mesh.domain = sides_.mode;
     // The backend's working numbers become the mesh's (B::to_mesh): the
     // exact backend's inline rationals become GMP rationals here, once.
+    // Converted in place (B::to_mesh into the vector's new element): a
+    // returned GMP temporary would cost an allocation per move.
     auto point = [](V& v) -> Vec2<MFT> {
       if constexpr (std::is_same_v<MFT, FT>) return std::move(v);
       else return {B::to_mesh(v.x), B::to_mesh(v.y)};
     };
+    auto put = [](std::vector<Vec2<MFT>>& out, V& v) {
+      if constexpr (std::is_same_v<MFT, FT>) {
+        out.push_back(std::move(v));
+      } else {
+        Vec2<MFT>& dst = out.emplace_back();
+        B::to_mesh(v.x, dst.x);
+        B::to_mesh(v.y, dst.y);
+      }
+    };
     auto number = [](const FT& v) -> MFT { return B::to_mesh(v); };
     if (sides_.mode == DomainMode::bbox) mesh.rectangle = {point(rect_[0]), point(rect_[1])};
     mesh.vertices.reserve(vertices_.size());
-    for (V& v : vertices_) mesh.vertices.push_back(point(v));
+    for (V& v : vertices_) put(mesh.vertices, v);
     vertices_.clear();
     const std::size_t m = triangle_point_count(degree_);
     mesh.triangles.reserve(guards_.size() + straight_.size());
@@ -523,7 +534,7 @@ class Mesher {
       const Piece<B>& p = pieces_[gt.piece];
       mesh.triangles.push_back({std::int64_t(gt.a), std::int64_t(gt.b), std::int64_t(gt.o)});
       mesh.curved.push_back(1);
-      for (std::size_t k = g * m; k < (g + 1) * m; ++k) mesh.control_points.push_back(point(curved_nets_[k]));
+      for (std::size_t k = g * m; k < (g + 1) * m; ++k) put(mesh.control_points, curved_nets_[k]);
       if (rational_)
         for (std::size_t k = g * m; k < (g + 1) * m; ++k) mesh.weights.push_back(number(curved_weights_[k]));
       CurveEdge ce;
@@ -538,7 +549,7 @@ class Mesher {
       const auto& f = straight_[s];
       mesh.triangles.push_back({std::int64_t(f[0]), std::int64_t(f[1]), std::int64_t(f[2])});
       mesh.curved.push_back(0);
-      for (std::size_t k = s * m; k < (s + 1) * m; ++k) mesh.control_points.push_back(point(straight_nets_[k]));
+      for (std::size_t k = s * m; k < (s + 1) * m; ++k) put(mesh.control_points, straight_nets_[k]);
       if (rational_) mesh.weights.insert(mesh.weights.end(), m, MFT(1));  // RBG Sec. 4: unit weights
     }
     res_.stats.vertices = mesh.vertices.size();

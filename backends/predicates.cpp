@@ -4,6 +4,7 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -97,9 +98,85 @@ bool expansion_safe(std::initializer_list<double> v) {
 
 std::pair<double, double> ExactBackend::to_interval(const FT& v) { return v.interval(); }
 
+namespace {
+
+/// Exact signs for the exact backend's numbers that are exactly doubles (the
+/// short choices' dyadics, issue 10): the float backend's semi-static filter
+/// (Shewchuk's bound), then the exact expansion; 2 when a number is not a
+/// double or the expansion's range is left (then the interval filter and
+/// rational arithmetic decide). No FPU rounding-mode switch, no division.
+template <std::size_t N>
+bool as_doubles(const std::array<const InlineRational*, N>& in, std::array<double, N>& out) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (!in[i]->exact_double(out[i])) return false;
+  return true;
+}
+
+/// Sign of a*b - c*d (sign_ab_cd) or a*b + c*d (sum), exactly, or 2.
+int sign_two_products(double a, double b, double c, double d, bool sum, PredicateStats& st) {
+  const double l = a * b, r = sum ? -(c * d) : c * d;
+  const double det = l - r;
+  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
+  if (bound > kUnderflowGuard && std::isfinite(bound)) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  if (!expansion_safe({a, b, c, d})) return 2;
+  ++st.exact_fallbacks;
+  Expansion e;
+  e.add_product(a, b);
+  e.add_product(sum ? c : -c, d);
+  return e.sign();
+}
+
+/// Sign of (a - b) x v for doubles, exactly, or 2 (orient2d's bound covers it:
+/// one factor of each product is a rounded difference, the other exact).
+int sign_cross_diff_doubles(double ax, double ay, double bx, double by, double vx, double vy, PredicateStats& st) {
+  const double l = (ax - bx) * vy, r = (ay - by) * vx;
+  const double det = l - r;
+  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
+  if (bound > kUnderflowGuard && std::isfinite(bound)) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  if (!expansion_safe({ax, ay, bx, by, vx, vy})) return 2;
+  ++st.exact_fallbacks;
+  Expansion e;
+  e.add_product(ax, vy);
+  e.add_product(-bx, vy);
+  e.add_product(-ay, vx);
+  e.add_product(by, vx);
+  return e.sign();
+}
+
+/// Sign of (q - p) x (r - p) for doubles, exactly, or 2 (Shewchuk's orient2d bound).
+int sign_orientation_doubles(double px, double py, double qx, double qy, double rx, double ry, PredicateStats& st) {
+  const double l = (qx - px) * (ry - py), r = (qy - py) * (rx - px);
+  const double det = l - r;
+  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
+  if (bound > kUnderflowGuard && std::isfinite(bound)) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  if (!expansion_safe({px, py, qx, qy, rx, ry})) return 2;
+  ++st.exact_fallbacks;
+  Expansion e;  // qx ry - qx py - px ry - qy rx + qy px + py rx
+  e.add_product(qx, ry);
+  e.add_product(-qx, py);
+  e.add_product(-px, ry);
+  e.add_product(-qy, rx);
+  e.add_product(qy, px);
+  e.add_product(py, rx);
+  return e.sign();
+}
+
+}  // namespace
+
 int ExactBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
   ++st.invocations;
+  if (std::array<double, 4> d; as_doubles<4>({&u.x, &u.y, &v.x, &v.y}, d))
+    if (const int s = sign_two_products(d[0], d[3], d[1], d[2], false, st); s != 2) return s;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const int s = certain_sign(interval(u.x) * interval(v.y) - interval(u.y) * interval(v.x));
@@ -112,6 +189,8 @@ int ExactBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
 int ExactBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
   ++st.invocations;
+  if (std::array<double, 4> d; as_doubles<4>({&u.x, &u.y, &v.x, &v.y}, d))
+    if (const int s = sign_two_products(d[0], d[2], d[1], d[3], true, st); s != 2) return s;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const int s = certain_sign(interval(u.x) * interval(v.x) + interval(u.y) * interval(v.y));
@@ -124,6 +203,8 @@ int ExactBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
 int ExactBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r) {
   auto& st = predicate_stats();
   ++st.invocations;
+  if (std::array<double, 6> d; as_doubles<6>({&p.x, &p.y, &q.x, &q.y, &r.x, &r.y}, d))
+    if (const int s = sign_orientation_doubles(d[0], d[1], d[2], d[3], d[4], d[5], st); s != 2) return s;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const I px = interval(p.x), py = interval(p.y);
@@ -137,6 +218,8 @@ int ExactBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<F
 int ExactBackend::sign_cross_diff(const Vec2<FT>& a, const Vec2<FT>& b, const Vec2<FT>& v) {
   auto& st = predicate_stats();
   ++st.invocations;
+  if (std::array<double, 6> d; as_doubles<6>({&a.x, &a.y, &b.x, &b.y, &v.x, &v.y}, d))
+    if (const int s = sign_cross_diff_doubles(d[0], d[1], d[2], d[3], d[4], d[5], st); s != 2) return s;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const int s = certain_sign((interval(a.x) - interval(b.x)) * interval(v.y) - (interval(a.y) - interval(b.y)) * interval(v.x));

@@ -45,28 +45,33 @@ inline bool short_denominators(std::initializer_list<const Vec2<InlineRational>*
   return true;
 }
 
-/// Exact, with plain rational sums: a + t (b - a) / n, and
-/// a + i (b - a) / n + j (c - a) / n.
+/// Exact, with plain rational arithmetic. Each point as one quotient,
+/// ((n - t) a + t b) / n and (k a + i b + j c) / n: the numerators of dyadic
+/// corners stay dyadic (cheap sums), and the one division by n is the only
+/// non-dyadic step (a + t (b - a) / n would add n-ths at every step, each
+/// sum with a full gcd). The same values.
 template <class FT>
 std::vector<Vec2<FT>> linear_edge_sums(const Vec2<FT>& a, const Vec2<FT>& b, int n) {
   std::vector<Vec2<FT>> pts;
   pts.reserve(std::size_t(n) + 1);
   pts.push_back(a);
-  const Vec2<FT> step = (b - a) / FT(n);
-  for (int t = 1; t < n; ++t) pts.push_back(pts.back() + step);
+  const FT fn(n);
+  for (int t = 1; t < n; ++t) {
+    const FT s(n - t), u(t);
+    pts.push_back({FT(FT(s * a.x + u * b.x) / fn), FT(FT(s * a.y + u * b.y) / fn)});
+  }
   pts.push_back(b);
   return pts;
 }
 template <class FT>
 void straight_element_interior_sums(const Vec2<FT>& a, const Vec2<FT>& b, const Vec2<FT>& c, int n, Vec2<FT>* net) {
-  const Vec2<FT> u = (b - a) / FT(n), v = (c - a) / FT(n);
-  for (int i = 1; i < n; ++i) {
-    Vec2<FT> row = a + FT(i) * u;
+  const FT fn(n);
+  for (int i = 1; i < n; ++i)
     for (int j = 1; i + j < n; ++j) {
-      row += v;
-      net[bernstein_index(n, n - i - j, i)] = row;
+      const FT k(n - i - j), fi(i), fj(j);
+      net[bernstein_index(n, n - i - j, i)] = {FT(FT(k * a.x + fi * b.x + fj * c.x) / fn),
+                                               FT(FT(k * a.y + fi * b.y + fj * c.y) / fn)};
     }
-  }
 }
 
 /// Exact: the uniform points ((n - t) a + t b) / n of the edge a -> b from a

@@ -27,6 +27,14 @@ int ctz128(u128 v) {
 std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
   if (a == 0) return b;
   if (b == 0) return a;
+  // Very unequal sizes (a division by a small integer such as the degree n
+  // of a straight element's points): one Euclid step first, since Stein's
+  // loop would take a step per bit of the difference in length.
+  if (a > b) {
+    if ((a >> 8) > b && (a %= b) == 0) return b;
+  } else if ((b >> 8) > a && (b %= a) == 0) {
+    return a;
+  }
   const int shift = __builtin_ctzll(a | b);
   a >>= __builtin_ctzll(a);
   b >>= __builtin_ctzll(b);
@@ -95,6 +103,9 @@ u128 InlineRational::gcd(u128 a, u128 b) {
   // smaller power of two dividing both.
   if ((b & (b - 1)) == 0 || (a & (a - 1)) == 0) return u128(1) << std::min(ctz128(a), ctz128(b));
   if ((a >> 64) == 0 && (b >> 64) == 0) return gcd64(std::uint64_t(a), std::uint64_t(b));
+  // One operand below 2^64: one Euclid step (a 128-by-64-bit remainder) leaves two 64-bit operands.
+  if (a < b) std::swap(a, b);
+  if ((b >> 64) == 0) return gcd64(std::uint64_t(b), std::uint64_t(a % b));
   const int shift = ctz128(a | b);
   a >>= ctz128(a);
   do {
@@ -152,15 +163,22 @@ void InlineRational::assign(Rational&& q) {
 }
 
 Rational InlineRational::rational() const {
-  if (big_) return *big_;
   Rational q;
+  assign_to(q);
+  return q;
+}
+
+void InlineRational::assign_to(Rational& q) const {
+  if (big_) {
+    q = *big_;
+    return;
+  }
   if (n_ >= LONG_MIN && n_ <= LONG_MAX && d_ <= i128(ULONG_MAX)) {
     mpq_set_si(q.get_mpq_t(), long(n_), static_cast<unsigned long>(d_));  // canonical already
-    return q;
+    return;
   }
   set_mpz(q.get_num_mpz_t(), n_);
   set_mpz(q.get_den_mpz_t(), d_);
-  return q;
 }
 
 double InlineRational::get_d() const {

@@ -18,6 +18,7 @@
 
 #include <gmpxx.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -74,6 +75,9 @@ class InlineRational {
 
   /// The value as a GMP rational.
   Rational rational() const;
+  /// Sets q to the value in place, reusing q's limbs (no temporary: a moved
+  /// mpq_class re-initialises, i.e. allocates, its source).
+  void assign_to(Rational& q) const;
   /// Whether the value is held inline (for tests and statistics).
   bool is_inline() const { return big_ == nullptr; }
   /// Bits of the longer of numerator and denominator (without converting).
@@ -81,6 +85,20 @@ class InlineRational {
   /// 64-bit limbs of the denominator (without converting; at most 2 inline).
   std::size_t denominator_limbs() const;
 
+  /// Whether the value is exactly a double (an inline dyadic with a numerator
+  /// below 2^53: the short choices' numbers), and if so that double. The
+  /// exact backend's predicates then decide in doubles (predicates.cpp).
+  bool exact_double(double& out) const noexcept {
+    if (big_) return false;
+    constexpr i128 lim = i128(1) << 53;
+    if (n_ >= lim || n_ <= -lim || (d_ & (d_ - 1)) != 0) return false;
+    const auto lo = static_cast<std::uint64_t>(d_), hi = static_cast<std::uint64_t>(d_ >> 64);
+    const int e = lo ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(hi);  // d_ = 2^e, e <= 125
+    // 2^-e as a double from its bits (normal: e <= 125 < 1022), then one exact product.
+    const double scale = std::bit_cast<double>(std::uint64_t(1023 - e) << 52);
+    out = double(static_cast<std::int64_t>(n_)) * scale;
+    return true;
+  }
   /// An approximating double (display, filters); nearest() when exactness matters.
   double get_d() const;
   /// The double nearest to the value, ties to even (core/rational.hpp nearest_double).

@@ -14,7 +14,7 @@ struct Vec2 {
   Vec2() = default;
   Vec2(FT x_, FT y_) : x(std::move(x_)), y(std::move(y_)) {}
   // gmpxx does not declare its moves noexcept (they cannot fail: GMP aborts
-  // on allocation failure and mpq_init allocates nothing), so std::vector
+  // on allocation failure), so std::vector
   // would copy every exact point when it grows. Declared noexcept here.
   Vec2(const Vec2&) = default;
   Vec2(Vec2&&) noexcept = default;

@@ -118,3 +118,40 @@ TEST(InlineRational, SimplestBetweenIsGmpsSimplestBetween) {
     }
   EXPECT_GT(checked, 5000u);
 }
+
+// The gcd's shortcuts (powers of two, one Euclid step for very unequal
+// lengths, the 64-bit loop) against mpz_gcd, on operands of every length
+// pair up to 2^126 and with small factors in common.
+TEST(InlineRational, GcdMatchesGmpOnEveryLengthPair) {
+  std::mt19937_64 rng(17);
+  using u128 = InlineRational::u128;
+  auto random_bits = [&](int bits) {
+    u128 v = (u128(rng()) << 64) | rng();
+    if (bits < 128) v &= (u128(1) << bits) - 1;
+    return v | (u128(1) << (bits - 1));  // exactly `bits` long
+  };
+  auto to_mpz = [](u128 v) {
+    mpz_class z(static_cast<unsigned long>(v >> 64));
+    z <<= 64;
+    z += static_cast<unsigned long>(v);
+    return z;
+  };
+  int checked = 0;
+  for (int la = 1; la <= 126; la += 5)
+    for (int lb = 1; lb <= 126; lb += 3)
+      for (int rep = 0; rep < 4; ++rep) {
+        u128 a = random_bits(la), b = random_bits(lb);
+        if (rep == 1) a *= 3, b *= 3;  // a common odd factor
+        if (rep == 2) a <<= std::min(2, 127 - la), b <<= std::min(2, 127 - lb);  // a common power of two
+        if (rep == 3) b = u128(1) << (lb - 1);  // a dyadic denominator
+        mpz_class g;
+        mpz_gcd(g.get_mpz_t(), to_mpz(a).get_mpz_t(), to_mpz(b).get_mpz_t());
+        ASSERT_EQ(to_mpz(InlineRational::gcd(a, b)), g) << la << " " << lb << " " << rep;
+        ASSERT_EQ(to_mpz(InlineRational::gcd(b, a)), g);
+        ++checked;
+      }
+  EXPECT_EQ(checked, 26 * 42 * 4);
+  EXPECT_EQ(InlineRational::gcd(0, 12), 12u);
+  EXPECT_EQ(InlineRational::gcd(12, 0), 12u);
+  EXPECT_EQ(InlineRational::gcd(u128(1) << 100, 3), 1u);
+}
