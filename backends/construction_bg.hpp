@@ -10,6 +10,7 @@
 #include "backends/construction.hpp"
 #include "backends/curved_element.hpp"
 #include "backends/net_sectors.hpp"
+#include "backends/short_curved_net.hpp"
 
 namespace bguard {
 
@@ -22,10 +23,24 @@ struct BgConstruction {
   static bool guardable(const Piece<B>& p, const Context&) { return curve_axis<B>(p.c).has_value(); }
   static bool make_guarded(Piece<B>& p, const Context& ctx) { return bguard::make_guarded(p, ctx.mu, ctx.failure, ctx.short_choices); }
 
-  static std::string element(const Piece<B>& p, int side, const Context&, Vec2<FT>* net, FT* weights,
+  static std::string element(const Piece<B>& p, int side, const Context& ctx, Vec2<FT>* net, FT* weights,
                              bool self_check) {
     const int n = int(p.c.size()) - 1;
-    const bool ok = side == 0 ? curved_element_net<B>(p.c, p.left, net) : curved_element_net<B>(reversed(p.c), p.right, net);
+    // Exact backend: a short certified net (short_curved_net.hpp, issue 10),
+    // else the paper's net with short row points (curved_element.hpp).
+    if constexpr (std::is_same_v<B, ExactBackend>)
+      if (ctx.short_choices && n >= 2) {
+        const bool ok = side == 0 ? short_curved_element_net(p.c, p.left, net)
+                                  : short_curved_element_net(reversed(p.c), p.right, net);
+        if (ok) {
+          if (weights)
+            for (std::size_t k = 0; k < triangle_point_count(n); ++k) weights[k] = FT(1);
+          return "";
+        }
+      }
+    const RowPoints rows = is_exact_number_v<FT> && ctx.short_choices ? RowPoints::short_t : RowPoints::midpoint;
+    const bool ok = side == 0 ? curved_element_net<B>(p.c, p.left, net, rows)
+                              : curved_element_net<B>(reversed(p.c), p.right, net, rows);
     if (!ok)
       return "has a degenerate net construction: two of its lines are parallel, or the tip is not above the "
              "control polygon and r (Sec. 3.3.1)";

@@ -68,12 +68,20 @@ bool complete_curved_net(const Poly<typename B::FT>& c, const Vec2<typename B::F
   return true;
 }
 
+/// Where q_1 .. q_{n-2} go inside their feasible intervals (lower, upper)
+/// along L (Sec. 3.3.1 takes the midpoints).
+enum class RowPoints {
+  midpoint,  ///< the paper's t_i = (lower + upper) / 2
+  spread,    ///< t_i = lower + (upper - lower) / (n - i), see curved_element_net()
+  short_t,   ///< exact backend (issue 10): the simplest rational in the middle half of (lower, upper)
+};
+
 /// Writes the (n+1)(n+2)/2 control points of the guarding triangle with
 /// corners a = p_0, b = p_n, c = o (counter-clockwise) into `net`, in the
 /// bguard-mesh layout. Returns false if a needed intersection degenerates
 /// (parallel lines: only possible through rounding in the float backend).
 ///
-/// `spread`: t_i = lower + (upper - lower) / (n - i) instead of the midpoint,
+/// `RowPoints::spread`: t_i = lower + (upper - lower) / (n - i) instead of the midpoint,
 /// with lower = max(t_{i-1}, l_i), upper = min(r_i, 1): the same cone and
 /// order conditions (strictly inside (lower, upper) for i <= n-2), but the
 /// remaining interval is shared among the remaining points. The paper's
@@ -81,9 +89,16 @@ bool complete_curved_net(const Poly<typename B::FT>& c, const Vec2<typename B::F
 /// degree 80 q_{78} lies 2^-78 of the row from q_{79}: no double net has
 /// those points distinct (smooth degree-80 and -160 curves). Only the float
 /// backend's exact fallback uses it (element_fallback.hpp).
+///
+/// `RowPoints::short_t`: any t_i strictly inside (lower, upper) keeps the
+/// cone and order conditions the midpoint has (Sec. 3.3.1 only needs q_i in
+/// V_i and ordered), and the midpoint of two long parameters is long; every
+/// column line through q_i, and so every interior point, inherits it. The
+/// simplest rational of the middle half keeps t_i at least a quarter of the
+/// gap from either end (the midpoint's spacing within a factor of 2).
 template <Backend B>
 bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Vec2<typename B::FT>* net,
-                        bool spread = false) {
+                        RowPoints rows = RowPoints::midpoint) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
   const int n = int(c.size()) - 1;
@@ -126,7 +141,15 @@ bool curved_element_net(const Poly<typename B::FT>& c, const SideGuard<B>& g, Ve
     FT lower = t_prev, upper = 1;
     if (auto l = hit(c[i], -g.axis.s_minus); l && B::compare(*l, lower) > 0) lower = *l;
     if (auto rr = hit(c[i], g.axis.s_plus); rr && B::compare(*rr, upper) < 0) upper = *rr;
-    const FT t = spread ? FT(lower + (upper - lower) / FT(n - i)) : FT((lower + upper) / FT(2));
+    FT t;
+    if (rows == RowPoints::spread) {
+      t = lower + (upper - lower) / FT(n - i);
+    } else if (rows == RowPoints::short_t) {
+      const FT quarter = (upper - lower) / FT(4);
+      t = B::between(lower + quarter, upper - quarter);
+    } else {
+      t = (lower + upper) / FT(2);
+    }
     q[i] = q[0] + t * span;
     t_prev = t;
   }

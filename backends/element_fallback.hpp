@@ -129,7 +129,7 @@ std::string exact_curved_element(const Piece<FloatBackend>& p, int side, const C
     // gaps shared evenly, exactly, rounded.
     std::vector<Vec2<E::FT>> spread(m);
     const SideGuard<E>& g = side == 0 ? e.left : e.right;
-    if (curved_element_net<E>(side == 0 ? e.c : reversed(e.c), g, spread.data(), true)) {
+    if (curved_element_net<E>(side == 0 ? e.c : reversed(e.c), g, spread.data(), RowPoints::spread)) {
       std::vector<Vec2<double>> rounded(m);
       for (std::size_t k = 0; k < m; ++k) rounded[k] = convert<double>(spread[k]);
       if (satisfies_prop39<FloatBackend>(rounded.data(), n)) {

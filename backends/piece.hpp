@@ -262,7 +262,12 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>
 template <Backend B>
 bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = nullptr, bool short_choices = true) {
   using FT = typename B::FT;
-  const auto ax = curve_axis<B>(p.c);
+  constexpr bool exact = is_exact_number_v<FT>;
+  // Exact backend: a short axis (curve_axis.hpp short_axis(), issue 10).
+  // The guards' wedges do not depend on it (x is fixed by s^+ and s^-), so
+  // the short guards below and the element net (Sec. 3.3.1) use it as they
+  // would the paper's bisector.
+  const auto ax = curve_axis<B>(p.c, exact && short_choices);
   if (!ax) {
     if (why) *why = "the piece is not guardable (Def. 3.1)";
     return false;
@@ -277,7 +282,6 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
   rax.s_plus = -ax->s_plus;
   rax.d = -ax->d;
   rax.n = -ax->n;
-  constexpr bool exact = is_exact_number_v<FT>;
   p.left = left_guard<B>(p.c, *ax, mu, p.w_hat, !exact || !short_choices);
   p.right = left_guard<B>(rc, rax, mu, p.w_hat, !exact || !short_choices);
   if constexpr (exact) if (short_choices) {

@@ -4,6 +4,7 @@
 // certifies each such element regular (and the folded one irregular).
 #include <random>
 
+#include "backends/construction_bg.hpp"
 #include "backends/curved_element.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/piece.hpp"
@@ -68,6 +69,84 @@ TYPED_TEST(ElementTest, CurvedNetsSatisfyProp39AndInterpolateTheCurve) {
       }
     }
   EXPECT_EQ(checked, 240);
+}
+
+/// Bits of the longest numerator or denominator of a net (0 for doubles).
+template <class FT>
+std::size_t net_bits(const std::vector<Vec2<FT>>& net) {
+  std::size_t b = 0;
+  if constexpr (is_exact_number_v<FT>)
+    for (const auto& p : net) b = std::max({b, p.x.bits(), p.y.bits()});
+  return b;
+}
+
+// The net the `bg` construction writes (exact: the short certified net of
+// short_curved_net.hpp, float: the paper's): certified regular by the
+// oracle, the curve as first row, the guard as tip, and both straight sides
+// exactly on their segments with strictly monotone points (what the
+// adjacent straight elements of Sec. 3.3.2 need). Exact: every net shorter
+// than the paper's net on the same guard, with the short axis and guards.
+TYPED_TEST(ElementTest, ConstructionNetsAreCertifiedWithStraightMonotoneSides) {
+  using B = TypeParam;
+  using FT = typename B::FT;
+  using V = Vec2<FT>;
+  std::mt19937 rng(20261220);
+  ConstructionContext<B> ctx;
+  ctx.mu = B::from_rational(Rational(1, 100));
+  int checked = 0, shorter = 0;
+  std::size_t max_short_bits = 0, short_total = 0, paper_total = 0;
+  for (int n = 2; n <= 10; ++n)
+    for (int trial = 0; trial < 12; ++trial) {
+      Piece<B> p;
+      p.c = random_guardable<B>(n, rng);
+      p.w_hat = B::norm(p.c.front() - p.c.back());
+      ASSERT_TRUE(BgConstruction<B>::make_guarded(p, ctx));
+      for (int side = 0; side < 2; ++side) {
+        const Poly<FT> c = side == 0 ? p.c : reversed(p.c);
+        const SideGuard<B>& g = side == 0 ? p.left : p.right;
+        std::vector<V> net(triangle_point_count(n));
+        ASSERT_EQ(BgConstruction<B>::element(p, side, ctx, net.data(), nullptr, false), "");
+        EXPECT_TRUE(satisfies_prop39<B>(net.data(), n)) << "degree " << n << " trial " << trial;
+        EXPECT_EQ(oracle(net, n), verify::ElementStatus::certified_regular) << "degree " << n << " trial " << trial;
+        for (int t = 0; t <= n; ++t) EXPECT_EQ(net[bernstein_index(n, n - t, t)], c[t]);
+        EXPECT_EQ(net[bernstein_index(n, 0, 0)], g.o);
+        // Sides p_0 -> o (index (n - t, 0)) and p_n -> o (index (0, n - t)).
+        for (int s = 0; s < 2; ++s) {
+          const V& from = s == 0 ? c.front() : c.back();
+          const V e = g.o - from;
+          FT prev(-1);
+          for (int t = 0; t <= n; ++t) {
+            const V& q = net[s == 0 ? bernstein_index(n, n - t, 0) : bernstein_index(n, 0, n - t)];
+            if constexpr (is_exact_number_v<FT>)  // float: on the segment up to rounding
+              EXPECT_EQ(B::orientation(from, g.o, q), 0) << "degree " << n << " side point " << t;
+            const FT along = dot(q - from, e);
+            EXPECT_GT(B::compare(along, prev), 0) << "degree " << n << " side point " << t;
+            prev = along;
+          }
+        }
+        if constexpr (is_exact_number_v<FT>) {
+          std::vector<V> paper(triangle_point_count(n));
+          ASSERT_TRUE(curved_element_net<B>(c, g, paper.data()));
+          const std::size_t bits = net_bits(net);
+          if (bits < net_bits(paper)) ++shorter;
+          short_total += bits;
+          paper_total += net_bits(paper);
+          max_short_bits = std::max(max_short_bits, bits);
+        }
+        ++checked;
+      }
+    }
+  EXPECT_EQ(checked, 216);
+  if constexpr (is_exact_number_v<FT>) {
+    // These inputs are short (a 1/64 grid), so the paper's quadratic nets are
+    // short too and the grid's can be longer; from degree 3 on the short net
+    // wins on nearly every element, and over all of them.
+    std::printf("[ bits     ] short nets %zu / paper nets %zu (sum of longest), %d of 216 shorter, max %zu\n",
+                short_total, paper_total, shorter, max_short_bits);
+    EXPECT_LT(short_total * 10, paper_total * 6);  // 7011 vs 13066 here
+    EXPECT_GE(shorter, 190);  // 195 here
+    EXPECT_LE(max_short_bits, 64u);
+  }
 }
 
 TYPED_TEST(ElementTest, StraightNetWithMonotoneNonUniformEdgeSatisfiesProp39) {

@@ -215,7 +215,12 @@ TEST(FloatInvariance, MovedAndScaledInputsGiveTheSameOutcomeAndCountsOnBothBacke
         for (ConstructionId c : {ConstructionId::bg, ConstructionId::rbg}) {
           PipelineOptions opt;
           opt.construction = c;
-          const auto e = run_pipeline<ExactBackend>(set, opt);
+          // The exact run with the paper's formulas for the free choices: the
+          // float backend's construction (the short axis and guards change
+          // which pieces step (2) bisects; test_fixtures.cpp does the same).
+          PipelineOptions paper = opt;
+          paper.short_choices = false;
+          const auto e = run_pipeline<ExactBackend>(set, paper);
           const auto f = run_pipeline<FloatBackend>(set, opt);
           ASSERT_TRUE(e.ok) << to_string(c) << " exact " << step_name(e.failed_step) << ": " << e.reason;
           EXPECT_TRUE(f.ok) << to_string(c) << " float " << step_name(f.failed_step) << ": " << f.reason;

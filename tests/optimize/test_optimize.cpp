@@ -201,15 +201,15 @@ TYPED_TEST(OptimizeTyped, QualityFiguresOnFixture) {
               TypeParam::name, b.sj_min, a.sj_min, b.econf_mean, a.econf_mean, b.econf_max, a.econf_max);
   EXPECT_EQ(a.elements, 116u);
   // Pinned (this build's Ceres, single-threaded; exact: short free choices,
-  // backends/short_choices.hpp); relative 1e-6.
+  // backends/short_choices.hpp, with the short axis and net); relative 1e-6.
   const bool exact = !is_float<TypeParam>();
   auto near = [](double got, double want) { EXPECT_NEAR(got, want, 1e-6 * std::fabs(want)); };
-  near(b.sj_min, exact ? 3.12967033e-05 : 2.68319735e-05);
-  near(a.sj_min, exact ? 0.0137067079 : 0.0139372566);
-  near(b.econf_mean, exact ? 122.293765 : 110.429825);
-  near(a.econf_mean, exact ? 5.58942668 : 5.41397395);
-  near(b.econf_max, exact ? 2630.11447 : 2606.43635);
-  near(a.econf_max, exact ? 30.2913679 : 28.3719119);
+  near(b.sj_min, exact ? 2.78103957e-05 : 2.68319735e-05);
+  near(a.sj_min, exact ? 0.0138878356 : 0.0139372566);
+  near(b.econf_mean, exact ? 106.80433 : 110.429825);
+  near(a.econf_mean, exact ? 5.54990598 : 5.41397395);
+  near(b.econf_max, exact ? 3046.45274 : 2606.43635);
+  near(a.econf_max, exact ? 28.7223329 : 28.3719119);
 }
 
 /// A free interior vertex of triangle t's corner k, if any.
