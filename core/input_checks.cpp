@@ -193,6 +193,15 @@ struct Piece {
   int depth = 0;
   Poly<I> e, hxy, hw;
   std::shared_ptr<const Poly<Q>> ex, exy, exw;  ///< exact Euclidean / homogeneous
+  /// The exact Euclidean points relative to a double origin near the piece,
+  /// in intervals (local_frame()); created with ex, filled on first use and
+  /// shared by the copies of the piece.
+  struct LocalFrame {
+    bool ready = false;
+    double ox = 0, oy = 0;
+    Poly<I> pts;
+  };
+  std::shared_ptr<LocalFrame> local;
   double box[4] = {0, 0, 0, 0};                 ///< xmin, ymin, xmax, ymax (outward rounded)
   double ext = 0;  ///< size of the box; from the exact points when known (boxes of exact points are >= 1 ulp)
   double extent() const { return ext; }
@@ -240,6 +249,7 @@ void make_exact(const Ctx& cx, Piece& p) {  // defined before split()
     p.exy = xy;
     p.exw = w;
   }
+  p.local = std::make_shared<Piece::LocalFrame>();
   // Tight intervals from the exact values.
   p.e = to_i(*p.ex);
   if (c.rational) {
@@ -326,9 +336,33 @@ std::pair<Piece, Piece> split(const Ctx& cx, Piece& p) {
     a.e = euclid(a.hxy, a.hw);
     b.e = euclid(b.hxy, b.hw);
   }
+  if (a.ex) {
+    a.local = std::make_shared<Piece::LocalFrame>();
+    b.local = std::make_shared<Piece::LocalFrame>();
+  }
   a.update_box();
   b.update_box();
   return {std::move(a), std::move(b)};
+}
+
+/// The local frame of an exact piece: its exact points minus the double
+/// centre o of its box, rounded outward once. Interval coordinates of a
+/// sub-curve deep in a subdivision are as wide as an ulp of the absolute
+/// coordinates (~1e-14 for clip art 100 units across), which is larger than
+/// the piece itself after ~45 bisections; relative to o they are an ulp of
+/// the piece's own size, so the filter decides as long as the geometry is
+/// decidable in double precision at the piece's scale.
+const Piece::LocalFrame& local_frame(Piece& p) {
+  Piece::LocalFrame& f = *p.local;
+  if (f.ready) return f;
+  f.ox = 0.5 * p.box[0] + 0.5 * p.box[2];
+  f.oy = 0.5 * p.box[1] + 0.5 * p.box[3];
+  const Q qx(f.ox), qy(f.oy);
+  f.pts.clear();
+  f.pts.reserve(p.ex->size());
+  for (const auto& q : *p.ex) f.pts.push_back({to_i(Q(q.x - qx)), to_i(Q(q.y - qy))});
+  f.ready = true;
+  return f;
 }
 
 // ---------------------------------------------------------------- formatting
@@ -702,17 +736,23 @@ Tri tri_and(Tri a, Tri b) {
 
 /// A fixed direction perpendicular (approximately, any direction is valid) to
 /// the chord of `pts`: exact for Q, the double midpoint for intervals.
+/// kExactNormal (intervals only): the interval enclosure of the exact normal
+/// perp(back - front) instead, so that every certain comparison of the
+/// interval test is the exact test's own (the local-frame filter below).
+template <bool kExactNormal = false>
 V<Q> chord_normal(const Poly<Q>& pts) { return perp(pts.back() - pts.front()); }
+template <bool kExactNormal = false>
 V<I> chord_normal(const Poly<I>& pts) {
   const V<I> c = pts.back() - pts.front();
-  return {I(-c.y.inf() / 2 - c.y.sup() / 2), I(c.x.inf() / 2 + c.x.sup() / 2)};
+  if constexpr (kExactNormal) return perp(c);
+  else return {I(-c.y.inf() / 2 - c.y.sup() / 2), I(c.x.inf() / 2 + c.x.sup() / 2)};
 }
 template <class FT> bool is_zero_vec(const V<FT>& v) { return s(v.x) == 0 && s(v.y) == 0; }
 
 /// One pair test in number type FT. `shared`: index pair of the single
 /// permitted shared point (end of a, end of b), or none.
 /// *split_hint: 0 a, 1 b, -1 the larger one.
-template <class FT>
+template <class FT, bool kExactNormal = false>
 Tri pair_test(const Poly<FT>& A, const Poly<FT>& B, int shared_a, int shared_b, bool* crossing, int* split_hint) {
   *crossing = false;
   *split_hint = -1;
@@ -720,7 +760,7 @@ Tri pair_test(const Poly<FT>& A, const Poly<FT>& B, int shared_a, int shared_b, 
   // Separating directions: the axes and both chord normals (the chords become
   // good separators as the pieces flatten under subdivision, Lemma 3.7).
   std::vector<V<FT>> dirs{{FT(1), FT(0)}, {FT(0), FT(1)}};
-  V<FT> na = chord_normal(A), nb = chord_normal(B);
+  V<FT> na = chord_normal<kExactNormal>(A), nb = chord_normal<kExactNormal>(B);
   if (!is_zero_vec(na)) dirs.push_back(na);
   if (!is_zero_vec(nb)) dirs.push_back(nb);
   if (shared_a < 0) {
@@ -804,16 +844,23 @@ struct PairChecker {
   }
 
   void report(const Piece& a, const Piece& b, bool certified, const std::string& extra) {
-    const std::uint64_t k = pair_key(std::uint64_t(a.curve), std::uint64_t(b.curve));
+    const double x = (std::max(a.box[0], b.box[0]) + std::min(a.box[2], b.box[2])) / 2;
+    const double y = (std::max(a.box[1], b.box[1]) + std::min(a.box[3], b.box[3])) / 2;
+    emit(a.curve, b.curve, certified, "near " + point_str(x, y), extra);
+  }
+
+  /// The violation of curves ca, cb found at `where` (from report(), or from
+  /// an InputCheckCache entry at the same piece pair: the same violation).
+  void emit(int ca, int cb, bool certified, const std::string& where, const std::string& extra) {
+    not_clean.insert(exact_pair(ca, cb));
+    const std::uint64_t k = pair_key(std::uint64_t(ca), std::uint64_t(cb));
     if (!reported.insert(k).second || cx.full()) return;
     Violation v;
     v.kind = ViolationKind::intersection;
-    v.curve_a = std::min(a.curve, b.curve);
-    v.curve_b = std::max(a.curve, b.curve);
+    v.curve_a = std::min(ca, cb);
+    v.curve_b = std::max(ca, cb);
     v.certified = certified;
-    const double x = (std::max(a.box[0], b.box[0]) + std::min(a.box[2], b.box[2])) / 2;
-    const double y = (std::max(a.box[1], b.box[1]) + std::min(a.box[3], b.box[3])) / 2;
-    v.where = "near " + point_str(x, y);
+    v.where = where;
     // An exhausted budget is not a proof of an intersection: say so.
     if (!certified)
       v.message = v.curve_a == v.curve_b
@@ -827,10 +874,19 @@ struct PairChecker {
     v.message += extra + " (BG Sec. 3.1 (c))";
     if (!certified) v.message += "; bguard mesh --no-input-check skips the check, at the user's risk";
     cx.out.push_back(std::move(v));
+    emitted = Emitted{true, certified, where, extra};
   }
+  /// The last violation pushed by emit() (for the InputCheckCache).
+  struct Emitted {
+    bool any = false, certified = true;
+    std::string where, extra;
+  } emitted;
 
   void check(Piece a0, Piece b0) {
-    if (reported.count(pair_key(std::uint64_t(a0.curve), std::uint64_t(b0.curve)))) return;
+    if (reported.count(pair_key(std::uint64_t(a0.curve), std::uint64_t(b0.curve)))) {
+      not_clean.insert(exact_pair(a0.curve, b0.curve));
+      return;
+    }
     std::vector<PairItem> stack;
     stack.push_back({std::move(a0), std::move(b0), 0});
     std::size_t tests = 0;
@@ -869,10 +925,25 @@ struct PairChecker {
       ++cx.st.filter_calls;
       Tri r = pair_test(a.e, b.e, sa, sb, &crossing, &hint);
       if (r == Tri::unknown) {
-        ++cx.st.exact_fallbacks;
         make_exact(cx, a);
         make_exact(cx, b);
-        r = pair_test(*a.ex, *b.ex, sa, sb, &crossing, &hint);
+        // Second filter: the same test in the frame of a (pair_test is
+        // invariant under translation: ranges along a direction, cones and
+        // strips are all differences). B's local points are moved by the
+        // interval difference of the two origins (the pieces overlap, so it
+        // is small). Exact chord normals (as intervals): a certain answer is
+        // then the exact test's own answer, crossing and hint included, so
+        // the subdivision -- and every reported violation -- is unchanged.
+        const Piece::LocalFrame &fa = local_frame(a), &fb = local_frame(b);
+        const V<I> shift{I(fb.ox) - I(fa.ox), I(fb.oy) - I(fa.oy)};
+        Poly<I> lb = fb.pts;
+        for (auto& q : lb) q = q + shift;
+        ++cx.st.filter_calls;
+        r = pair_test<I, true>(fa.pts, lb, sa, sb, &crossing, &hint);
+        if (r == Tri::unknown) {
+          ++cx.st.exact_fallbacks;
+          r = pair_test(*a.ex, *b.ex, sa, sb, &crossing, &hint);
+        }
       }
       if (r == Tri::yes) {
         if (crossing) {
@@ -906,9 +977,79 @@ struct PairChecker {
     }
   }
   long vertex_count = 0;
+  /// Curve pairs (exact_pair) that reported, or were skipped as reported
+  /// (pair_key is a hash): never recorded as clean in an InputCheckCache.
+  std::unordered_set<std::uint64_t> not_clean;
+  static std::uint64_t exact_pair(int a, int b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); }
 };
 
 }  // namespace
+
+struct InputCheckCache::Impl {
+  bool bound = false;
+  int max_split_depth = 0, generic_size_exponent = 0, shared_endpoint_depth = 0;
+  std::size_t max_pair_tests_per_pair = 0;
+  std::unordered_map<std::string, std::uint32_t> ids;  ///< exact curve data -> id
+  struct Key {
+    std::uint32_t a, b;
+    double tiny;
+    bool operator==(const Key& o) const { return a == o.a && b == o.b && tiny == o.tiny; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<std::uint64_t>()((std::uint64_t(k.a) << 32 | k.b) * 0x9E3779B97F4A7C15ull) ^
+             std::hash<double>()(k.tiny);
+    }
+  };
+  std::unordered_set<Key, KeyHash> clean;
+  /// Curve pairs that reported a violation: at which pair of their initial
+  /// pieces (relative to each curve's first piece), and what it said.
+  struct Bad {
+    std::size_t rel_a = 0, rel_b = 0;
+    bool certified = true;
+    std::string where, extra;
+  };
+  std::unordered_map<Key, Bad, KeyHash> bad;
+  /// Curves proven regular (a) and split into guardable pieces: the pieces
+  /// (tags and curve index are set again by each check).
+  std::unordered_map<std::uint32_t, std::vector<Piece>> pieces_of;
+
+  /// Binds to the budgets that change pair answers; other budgets clear it.
+  void bind(const InputCheckOptions& o) {
+    if (bound && o.max_split_depth == max_split_depth && o.generic_size_exponent == generic_size_exponent &&
+        o.shared_endpoint_depth == shared_endpoint_depth && o.max_pair_tests_per_pair == max_pair_tests_per_pair)
+      return;
+    clean.clear();
+    bad.clear();
+    pieces_of.clear();
+    bound = true;
+    max_split_depth = o.max_split_depth;
+    generic_size_exponent = o.generic_size_exponent;
+    shared_endpoint_depth = o.shared_endpoint_depth;
+    max_pair_tests_per_pair = o.max_pair_tests_per_pair;
+  }
+  /// The id of a curve's exact data (poles, weights, parameter range; not
+  /// its id or role, which the check does not read).
+  std::uint32_t id_of(const InputCurve& c) {
+    std::string k;
+    auto put = [&](const Q& q) {
+      k += q.get_str(62);
+      k += ' ';
+    };
+    put(c.t_start);
+    put(c.t_end);
+    k += '|';
+    for (const auto& p : c.poles) {
+      put(p.x);
+      put(p.y);
+    }
+    k += '|';
+    for (const auto& w : c.weights) put(w);
+    return ids.emplace(std::move(k), std::uint32_t(ids.size())).first->second;
+  }
+};
+InputCheckCache::InputCheckCache() : impl(std::make_unique<Impl>()) {}
+InputCheckCache::~InputCheckCache() = default;
 
 InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOptions& opt) {
   InputCheckResult res;
@@ -922,8 +1063,18 @@ InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOp
     // Exact restricted curves.
     for (long i = 0; i < N; ++i) cx.cd[i] = curve_data(set.curves[i]);
 
-    // (a) regularity.
-    for (long i = 0; i < N; ++i) check_regular(cx, int(i));
+    // InputCheckCache: the ids of the curves' exact data.
+    InputCheckCache::Impl* cache = opt.cache ? opt.cache->impl.get() : nullptr;
+    std::vector<std::uint32_t> cid;
+    if (cache) {
+      cache->bind(opt);
+      cid.resize(std::size_t(N));
+      for (long i = 0; i < N; ++i) cid[std::size_t(i)] = cache->id_of(set.curves[std::size_t(i)]);
+    }
+
+    // (a) regularity (a curve of the cache's was proven regular: the same proof).
+    for (long i = 0; i < N; ++i)
+      if (!cache || !cache->pieces_of.count(cid[std::size_t(i)])) check_regular(cx, int(i));
 
     // Vertices: exact endpoint coincidences, grouped by the nearest doubles
     // (equal rationals have equal doubles), then compared exactly.
@@ -1010,6 +1161,29 @@ InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOp
     double bb[4] = {HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (long i = 0; i < N; ++i) {
       if (cx.cd[i].irregular) continue;
+      if (cache) {
+        // The guardable pieces depend on the curve alone; only the tags are
+        // this set's: the vertex ids at the ends, fresh tags shared by
+        // neighbouring pieces (the same equalities as a fresh split gives).
+        const auto it = cache->pieces_of.find(cid[std::size_t(i)]);
+        if (it != cache->pieces_of.end()) {
+          const std::size_t first = pieces.size();
+          for (const Piece& c : it->second) {
+            pieces.push_back(c);
+            Piece& p = pieces.back();
+            p.curve = int(i);
+            p.tag0 = pieces.size() - 1 == first ? cx.cd[i].v0 : pieces[pieces.size() - 2].tag1;
+            p.tag1 = pieces.size() - first == it->second.size() ? cx.cd[i].v1 : next_tag++;
+          }
+          for (std::size_t k = first; k < pieces.size(); ++k) {
+            bb[0] = std::min(bb[0], pieces[k].box[0]);
+            bb[1] = std::min(bb[1], pieces[k].box[1]);
+            bb[2] = std::max(bb[2], pieces[k].box[2]);
+            bb[3] = std::max(bb[3], pieces[k].box[3]);
+          }
+          continue;
+        }
+      }
       std::vector<Piece> stack{root_piece(cx, int(i))};
       stack.back().tag0 = cx.cd[i].v0;
       stack.back().tag1 = cx.cd[i].v1;
@@ -1061,6 +1235,9 @@ InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOp
         bb[2] = std::max(bb[2], pieces[k].box[2]);
         bb[3] = std::max(bb[3], pieces[k].box[3]);
       }
+      if (cache)
+        cache->pieces_of.emplace(cid[std::size_t(i)],
+                                 std::vector<Piece>(pieces.begin() + std::ptrdiff_t(first), pieces.end()));
     }
     cx.st.pieces = pieces.size();
     pc.tiny = pieces.empty() ? 0.0 : std::ldexp(std::max(bb[2] - bb[0], bb[3] - bb[1]), -opt.generic_size_exponent);
@@ -1076,17 +1253,57 @@ InputCheckResult check_input_assumptions(const CurveSet& set, const InputCheckOp
       values.push_back({BBox(BPoint(pieces[k].box[0], pieces[k].box[1]), BPoint(pieces[k].box[2], pieces[k].box[3])), k});
     bgi::rtree<Value, bgi::quadratic<16>> tree(values.begin(), values.end());
     std::vector<Value> hits;
+    // InputCheckCache: the curve pairs tested now; each curve's first piece.
+    std::unordered_set<std::uint64_t> tested;
+    std::vector<std::size_t> first_piece(std::size_t(N), 0);
+    for (std::size_t k = pieces.size(); k-- > 0;) first_piece[std::size_t(pieces[k].curve)] = k;
+    const std::size_t first_only = opt.pairs_with_first;
     for (std::size_t k = 0; k < pieces.size() && !cx.full(); ++k) {
       hits.clear();
       tree.query(bgi::intersects(values[k].first), std::back_inserter(hits));
       std::sort(hits.begin(), hits.end(), [](const Value& x, const Value& y) { return x.second < y.second; });
       for (const Value& h : hits) {
         if (h.second <= k) continue;
+        const int ca = pieces[k].curve, cb = pieces[h.second].curve;  // ca <= cb (pieces in curve order)
+        if (first_only && std::size_t(ca) >= first_only) continue;
         ++cx.st.candidate_pairs;
+        if (cache) {
+          const InputCheckCache::Impl::Key key{cid[std::size_t(ca)], cid[std::size_t(cb)], pc.tiny};
+          if (cache->clean.count(key)) {
+            ++cx.st.cached_pairs;
+            continue;
+          }
+          // A pair that reported before reports the same at the same piece
+          // pair (its piece pairs are visited in the same relative order);
+          // its other piece pairs report nothing.
+          const auto bit = cache->bad.find(key);
+          if (bit != cache->bad.end()) {
+            ++cx.st.cached_pairs;
+            const InputCheckCache::Impl::Bad& b = bit->second;
+            if (k - first_piece[std::size_t(ca)] == b.rel_a && h.second - first_piece[std::size_t(cb)] == b.rel_b)
+              pc.emit(ca, cb, b.certified, b.where, b.extra);
+            else if (pc.reported.count(pair_key(std::uint64_t(ca), std::uint64_t(cb))))
+              pc.not_clean.insert(PairChecker::exact_pair(ca, cb));
+            if (cx.full()) break;
+            continue;
+          }
+          tested.insert(PairChecker::exact_pair(ca, cb));
+          pc.emitted.any = false;
+        }
         pc.check(pieces[k], pieces[h.second]);
+        if (cache && pc.emitted.any)
+          cache->bad.emplace(InputCheckCache::Impl::Key{cid[std::size_t(ca)], cid[std::size_t(cb)], pc.tiny},
+                             InputCheckCache::Impl::Bad{k - first_piece[std::size_t(ca)],
+                                                        h.second - first_piece[std::size_t(cb)], pc.emitted.certified,
+                                                        pc.emitted.where, pc.emitted.extra});
         if (cx.full()) break;
       }
     }
+    // Every piece pair of a tested curve pair was tested (the loop ran to
+    // its end): the pairs that reported nothing are clean.
+    if (cache && !cx.full())
+      for (const std::uint64_t t : tested)
+        if (!pc.not_clean.count(t)) cache->clean.insert({cid[t >> 32], cid[t & 0xffffffffu], pc.tiny});
   }
   res.violations = std::move(cx.out);
   res.stats = cx.st;

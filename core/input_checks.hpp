@@ -9,9 +9,13 @@
 // polynomial case as the fast path. Every decision is exact: predicates are
 // evaluated with interval arithmetic (CGAL::Interval_nt) first and re-evaluated
 // with mpq_class only when the intervals cannot decide (counted in the stats).
+// Pair tests of exact pieces have a second filter in the pieces' own frame
+// (their exact points minus a nearby double point): deep in a subdivision
+// the absolute intervals are wider than the pieces, the local ones are not.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +33,28 @@ struct Violation {
   std::string where;                 ///< "at t = 1/3 (x = 0.5, y = 0.25)", "near (0.5, 0.25)", "at shared endpoint (1, 0)"
   std::string message;               ///< full sentence naming curve ids and reason
   bool certified = true;             ///< false for "(could not certify separation)": a budget ran out (see options)
+};
+
+/// A memo of curve pairs proven free of (c) violations, for repeated checks of
+/// sets that share most of their curves (the clean-up checks its whole set
+/// after every round of repairs; BG Sec. 3.1's checks are the expensive part).
+/// A pair is recorded by the exact data of both curves (poles, weights,
+/// parameter range, in check order) and the generic give-up size, which are
+/// all its pair test depends on (vertex tags and zero-angle corners of the two
+/// are decided from those curves alone): a later check skips it because it
+/// would come to the same answer, so results are those of an uncached check
+/// (only InputCheckStats count less). Only a check that ran to completion
+/// (fewer than max_violations found) records pairs, and only pairs that
+/// reported nothing. Bound to the budgets of its first use (cleared when they
+/// differ). Not thread-safe.
+class InputCheckCache {
+ public:
+  InputCheckCache();
+  ~InputCheckCache();
+  InputCheckCache(const InputCheckCache&) = delete;
+  InputCheckCache& operator=(const InputCheckCache&) = delete;
+  struct Impl;
+  std::unique_ptr<Impl> impl;
 };
 
 /// Budgets. Every budget that runs out produces a violation (never a silent pass):
@@ -52,6 +78,15 @@ struct InputCheckOptions {
   /// against overlapping curves, where the number of pairs grows geometrically).
   /// 2,000,000 certifies two curves 3e-10 apart in about 2 s.
   std::size_t max_pair_tests_per_pair = 2000000;
+  /// Optional memo shared by repeated checks (InputCheckCache); nullptr: none.
+  InputCheckCache* cache = nullptr;
+  /// (c) only pairs with at least one curve among the first `pairs_with_first`
+  /// of the set are tested (0: all pairs). (a) and (b) are checked for every
+  /// curve, and every curve is split into guardable pieces as usual, so the
+  /// answers for those pairs are the same as in a full check. For callers that
+  /// only ask about a few curves among their neighbours (the clean-up's side
+  /// points).
+  std::size_t pairs_with_first = 0;
 };
 
 struct InputCheckStats {
@@ -60,6 +95,7 @@ struct InputCheckStats {
   std::size_t filter_calls = 0;     ///< predicate evaluations attempted in interval arithmetic
   std::size_t exact_fallbacks = 0;  ///< of those, re-evaluated exactly (mpq_class)
   std::size_t candidate_pairs = 0;  ///< initial piece pairs whose boxes overlap (rtree query)
+  std::size_t cached_pairs = 0;     ///< of those, skipped: their curve pair is in the cache as clean
 };
 
 struct InputCheckResult {

@@ -370,3 +370,98 @@ TEST(InputChecks, ParallelCurvesFarBelowTheirLengthApartAreCertifiedDisjoint) {
   EXPECT_TRUE(r.ok()) << dump(r);
   EXPECT_GT(r.stats.pair_tests, 200000u);
 }
+
+// ------------------------------------------------------------------ cache, local filter
+namespace {
+
+// Two cubics of openclipart's lemon-theme xcf.svg after the clean-up's splits:
+// the same first three control points, so they start at a zero-angle corner
+// with contact of order three -- the pair that made the clean-up's repeated
+// checks take seconds (issue 13's corpus benchmark).
+std::vector<C> third_order_contact() {
+  return {{{P(99.548735491429994, 170.57135869785998), P(105.12985698100999, 171.90700679321998),
+            P(109.29964412435, 173.69776476381998), P(111.12826764926, 169.57620698261999)}},
+          {{P(99.548735491429994, 170.57135869785998), P(105.12985698100999, 171.90700679321998),
+            P(109.29964412435, 173.69776476381998), P(108.29441310937999, 166.57520486316)}}};
+}
+
+// Violations of every kind, with clean pairs among them.
+std::vector<C> mixed_set() {
+  std::vector<C> cs = third_order_contact();
+  cs.push_back({{P(0, 0), P(1, 2), P(2, 0)}});             // 2: crosses 3 twice
+  cs.push_back({{P(0, 0.5), P(2, 0.5)}});                  // 3
+  cs.push_back({{P(0, -1), P(2, -1)}});                    // 4: T-junction with 5
+  cs.push_back({{P(1, -2), P(1, -1)}});                    // 5
+  cs.push_back({{P(10, 0), P(11, 1), P(12, 0)}});          // 6: duplicate of 7
+  cs.push_back({{P(10, 0), P(11, 1), P(12, 0)}});          // 7
+  cs.push_back({{P(20, 0), P(21, 1), P(22, 0), P(23, 1)}});  // 8: clean
+  cs.push_back({{P(20, 0.5), P(23, 2)}});                  // 9: clean, near 8
+  return cs;
+}
+
+}  // namespace
+
+TEST(InputChecks, CacheGivesTheUncachedAnswers) {
+  const CurveSet set = make(mixed_set());
+  InputCheckOptions plain;
+  plain.max_violations = 1000;
+  const InputCheckResult ref = check_input_assumptions(set, plain);
+  // (b) at the contact corner and at both ends of the duplicate; (c) for the
+  // crossing, the T-junction and the duplicate's overlap (budget).
+  ASSERT_EQ(ref.violations.size(), 6u) << dump(ref);
+  InputCheckCache cache;
+  InputCheckOptions co = plain;
+  co.cache = &cache;
+  const InputCheckResult first = check_input_assumptions(set, co);
+  EXPECT_EQ(dump(first), dump(ref));
+  EXPECT_EQ(first.stats.cached_pairs, 0u);
+  EXPECT_EQ(first.stats.pair_tests, ref.stats.pair_tests);
+  // The second check of the same set tests no piece pair, and says the same.
+  const InputCheckResult second = check_input_assumptions(set, co);
+  EXPECT_EQ(dump(second), dump(ref));
+  EXPECT_EQ(second.stats.pair_tests, 0u);
+  EXPECT_EQ(second.stats.cached_pairs, second.stats.candidate_pairs);
+  EXPECT_EQ(second.stats.candidate_pairs, ref.stats.candidate_pairs);
+  // Curves reordered and one moved (the clean-up's next round): the answers
+  // of an uncached check of that set, curve names and order included.
+  std::vector<C> cs = mixed_set();
+  std::swap(cs[2], cs[8]);
+  cs[3].poles = {P(0, 3), P(2, 3)};  // no longer crosses the parabola
+  const CurveSet moved = make(cs);
+  const InputCheckResult ref2 = check_input_assumptions(moved, plain);
+  ASSERT_EQ(ref2.violations.size(), 5u) << dump(ref2);
+  EXPECT_EQ(dump(check_input_assumptions(moved, co)), dump(ref2));
+  EXPECT_EQ(dump(check_input_assumptions(moved, co)), dump(ref2));
+  // Other budgets clear the memo rather than reuse answers found under the old ones.
+  InputCheckOptions other = co;
+  other.max_pair_tests_per_pair = 1000;
+  const InputCheckResult third = check_input_assumptions(set, other);
+  EXPECT_EQ(third.stats.cached_pairs, 0u);
+}
+
+TEST(InputChecks, PairsWithFirstTestsOnlyThosePairs) {
+  std::vector<C> cs = {{{P(0, 0), P(1, 2), P(2, 0)}}, {{P(0, 0.5), P(2, 0.5)}},  // 0, 1 cross
+                       {{P(5, 0), P(6, 2), P(7, 0)}}, {{P(5, 0.5), P(7, 0.5)}}}; // 2, 3 cross
+  InputCheckOptions co;
+  co.pairs_with_first = 2;
+  const InputCheckResult r = check_input_assumptions(make(cs), co);
+  ASSERT_EQ(r.violations.size(), 1u) << dump(r);
+  EXPECT_EQ(r.violations[0].curve_a, 0);
+  EXPECT_EQ(r.violations[0].curve_b, 1);
+  EXPECT_EQ(check_input_assumptions(make(cs)).violations.size(), 2u);
+}
+
+TEST(InputChecks, LocalFrameFilterDecidesDeepPieces) {
+  // Near the corner the pieces become smaller than an ulp of the absolute
+  // coordinates (~1.4e-14 here): the absolute interval filter cannot decide
+  // them, the filter in the pieces' own frame mostly can. The answer is the
+  // zero-angle corner alone (no crossing away from it).
+  const InputCheckResult r = check_input_assumptions(make(third_order_contact()));
+  ASSERT_EQ(r.violations.size(), 1u) << dump(r);
+  EXPECT_EQ(r.violations[0].kind, ViolationKind::zero_angle_corner);
+  EXPECT_EQ(r.violations[0].where, "at shared endpoint (99.54873549143, 170.57135869785998)");
+  // The same subdivision as with the absolute filter alone (9,365 piece
+  // pairs), but 2 exact (GMP) evaluations instead of 7,494.
+  EXPECT_EQ(r.stats.pair_tests, 9365u);
+  EXPECT_EQ(r.stats.exact_fallbacks, 2u);
+}
