@@ -15,18 +15,12 @@ namespace bguard::clean {
 
 namespace {
 
-InputCheckResult full_check(const CurveSet& s) {
-  InputCheckOptions co;
-  co.max_violations = 100000;
-  return check_input_assumptions(s, co);
-}
-
 /// Final certification (header comment of clean.hpp).
 void certify(Work& w) {
   for (std::size_t round = 0; round <= w.pieces.size(); ++round) {
     std::vector<std::size_t> which;
     const CurveSet cur = w.current(&which);
-    const InputCheckResult chk = full_check(cur);
+    const InputCheckResult chk = w.check(cur);
     if (chk.ok()) return;
     std::set<std::size_t> rejected;
     for (const Violation& v : chk.violations) {
@@ -83,11 +77,11 @@ CleanResult clean_curves(const CurveSet& set, const std::vector<InputLoop>& loop
   CleanResult r;
   r.input_curves = set.curves.size();
   r.loops = loops.size();
+  Work w(set, opt);
   {
-    const InputCheckResult before = full_check(set);
+    const InputCheckResult before = w.check(set);
     for (const auto& v : before.violations) ++r.violations_before[to_string(v.kind)];
   }
-  Work w(set, opt);
   w.loops = loops;
   w.shape_rules = rules;
   drop_degenerate_curves(w);
@@ -102,7 +96,7 @@ CleanResult clean_curves(const CurveSet& set, const std::vector<InputLoop>& loop
   r.set.format = set.format;
   r.log = w.log;
   for (const auto& c : r.log) ++r.counts[c.kind];
-  r.passes_after = full_check(r.set).ok();
+  r.passes_after = w.check(r.set).ok();
   return r;
 }
 

@@ -60,9 +60,9 @@ bool side_points(const Work& w, const std::vector<std::size_t>& live, const std:
     const Box sb = box_of({qp, qm});
     for (std::size_t i = 0; i < live.size(); ++i)
       if (live[i] != k && overlap(boxes[i], sb)) local.curves.push_back(w.pieces[live[i]].curve);
-    InputCheckOptions co;
-    co.max_violations = 100000;
-    const InputCheckResult chk = check_input_assumptions(local, co);
+    // Only the pairs with the four new curves are asked about (the same
+    // answers for them; the neighbours' own pairs are not this test's).
+    const InputCheckResult chk = w.check(local, 4);
     const bool clear = std::none_of(chk.violations.begin(), chk.violations.end(), [](const Violation& v) {
       return v.curve_a <= 3 || (v.curve_b >= 0 && v.curve_b <= 3);
     });

@@ -188,9 +188,7 @@ void split_at_intersections(Work& w) {
   for (int round = 0; round < w.opt.intersection_rounds; ++round) {
     std::vector<std::size_t> which;
     const CurveSet cur = w.current(&which);
-    InputCheckOptions co;
-    co.max_violations = 100000;
-    const InputCheckResult chk = check_input_assumptions(cur, co);
+    const InputCheckResult chk = w.check(cur);
     std::map<std::size_t, std::vector<Split>> splits;
     struct Pending {
       std::size_t a, b;

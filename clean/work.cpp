@@ -91,6 +91,14 @@ Change Work::change(const std::string& step, const std::string& kind, std::size_
   return c;
 }
 
+InputCheckResult Work::check(const CurveSet& s, std::size_t pairs_with_first) const {
+  InputCheckOptions co;
+  co.max_violations = 100000;
+  co.cache = check_cache.get();
+  co.pairs_with_first = pairs_with_first;
+  return check_input_assumptions(s, co);
+}
+
 Rational Work::tolerance() const { return rational_from_double(opt.relative_tolerance) * rational_from_double(size); }
 
 std::string curve_label(const Work& w, std::size_t piece) {

@@ -10,12 +10,14 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/curve_set.hpp"
+#include "core/input_checks.hpp"
 #include "core/outline.hpp"
 #include "core/rational_bezier.hpp"
 
@@ -87,6 +89,10 @@ struct Work {
   std::vector<FillRule> shape_rules;
   CleanOptions opt;
   double size = 1;                ///< larger side of the input's control-point bounding box (> 0)
+  /// Curve pairs already proven clean by an earlier check of this clean-up:
+  /// every step re-checks the whole set, and most pairs are unchanged
+  /// (InputCheckCache; the answers are those of an uncached check).
+  std::shared_ptr<InputCheckCache> check_cache = std::make_shared<InputCheckCache>();
 
   explicit Work(CurveSet input, CleanOptions o = {});
 
@@ -106,6 +112,9 @@ struct Work {
   Change change(const std::string& step, const std::string& kind, std::size_t k, const std::string& reason) const;
   /// The absolute tolerance: relative_tolerance * size.
   Rational tolerance() const;
+  /// The exact BG Sec. 3.1 check of s with every violation (up to 100,000),
+  /// through check_cache; `pairs_with_first` as in InputCheckOptions.
+  InputCheckResult check(const CurveSet& s, std::size_t pairs_with_first = 0) const;
 };
 
 /// "curve 3 (id "x")" for messages.

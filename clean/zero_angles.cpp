@@ -36,9 +36,7 @@ void resolve_zero_angles(Work& w) {
   for (int round = 0; round < 3; ++round) {
     std::vector<std::size_t> which;
     const CurveSet cur = w.current(&which);
-    InputCheckOptions co;
-    co.max_violations = 100000;
-    const InputCheckResult chk = check_input_assumptions(cur, co);
+    const InputCheckResult chk = w.check(cur);
     // piece -> (end -> s)
     std::map<std::size_t, std::map<int, Rational>> cuts;
     std::vector<Change> changes;
