@@ -87,6 +87,7 @@ json row_json(const ClipartRow& r) {
   e["notes"] = r.notes;
   e["ms"] = r.ms;
   e["wall_ms"] = r.wall_ms;
+  e["cpu_ms"] = r.cpu_ms;
   return e;
 }
 
@@ -252,8 +253,10 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
   std::vector<bool> started(files.size(), false);
   const int jobs = std::max(1, opt.jobs);
   std::fflush(nullptr);
-  auto finish = [&](const Running& r, int status, bool timed_out) {
+  auto finish = [&](const Running& r, int status, bool timed_out, const rusage& ru) {
     const double wall = ms_since(r.start);
+    const double cpu = 1e3 * (double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                              1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec));
     const fs::path rp = rows_dir / (names[r.index] + ".json");
     ClipartRow row;
     bool have = false;
@@ -282,6 +285,7 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
       }
     }
     row.wall_ms = wall;
+    row.cpu_ms = cpu;
     fs::remove(rp);
     rows[r.index] = std::move(row);
     ++done;
@@ -329,17 +333,18 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
     bool progressed = false;
     for (std::size_t k = 0; k < running.size();) {
       int status = 0;
-      const pid_t w = ::waitpid(running[k].pid, &status, WNOHANG);
+      rusage ru{};
+      const pid_t w = ::wait4(running[k].pid, &status, WNOHANG, &ru);
       if (w == running[k].pid) {
-        finish(running[k], status, false);
+        finish(running[k], status, false, ru);
         running.erase(running.begin() + std::ptrdiff_t(k));
         progressed = true;
         continue;
       }
       if (ms_since(running[k].start) > opt.timeout_s * 1000) {
         ::kill(running[k].pid, SIGKILL);
-        ::waitpid(running[k].pid, &status, 0);
-        finish(running[k], status, true);
+        ::wait4(running[k].pid, &status, 0, &ru);
+        finish(running[k], status, true, ru);
         running.erase(running.begin() + std::ptrdiff_t(k));
         progressed = true;
         continue;
@@ -358,13 +363,14 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
   ClipartSummary s;
   s.files = files.size();
   json all = json::array(), poly = json::array(), rat = json::array();
-  std::vector<double> ms;
+  std::vector<double> ms, cpu;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     ClipartRow& r = rows[i];
     s.curves_in += r.curves_in;
     for (const auto& [k, n] : r.notes) s.notes_by_kind[k] += n;
     for (const auto& [k, n] : r.changes) s.changes_by_kind[k] += n;
     if (r.status != "not_started") ms.push_back(r.ms > 0 ? r.ms : r.wall_ms);  // killed or crashed: the driver's clock
+    if (r.status != "not_started") cpu.push_back(r.cpu_ms);
     if (r.status == "ok") {
       ++s.ok;
       s.curves_out += r.curves_out;
@@ -388,6 +394,10 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
   s.p99_ms = quantile(ms, 0.99);
   s.max_ms = ms.empty() ? 0 : *std::max_element(ms.begin(), ms.end());
   s.total_s = ms_since(t0) / 1000;
+  s.cpu_median_ms = quantile(cpu, 0.5);
+  s.cpu_p99_ms = quantile(cpu, 0.99);
+  s.cpu_max_ms = cpu.empty() ? 0 : *std::max_element(cpu.begin(), cpu.end());
+  for (double c : cpu) s.cpu_total_s += c / 1000;
   fs::remove_all(rows_dir);
   fs::remove_all(stage);
 
@@ -429,7 +439,9 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
                   {"changes_by_kind", s.changes_by_kind},
                   {"notes_by_kind", s.notes_by_kind},
                   {"ms_per_file", {{"median", s.median_ms}, {"p99", s.p99_ms}, {"max", s.max_ms}}},
-                  {"total_s", s.total_s}};
+                  {"cpu_ms_per_file", {{"median", s.cpu_median_ms}, {"p99", s.cpu_p99_ms}, {"max", s.cpu_max_ms}}},
+                  {"total_s", s.total_s},
+                  {"cpu_total_s", s.cpu_total_s}};
   m["files"] = all;
   write_file_atomically((out / "manifest.json").string(), m.dump(1) + "\n");
   return s;
@@ -455,6 +467,9 @@ std::string clipart_summary_text(const ClipartSummary& s) {
   for (const auto& [k, n] : s.notes_by_kind) t += "  " + std::to_string(n) + " x " + k + "\n";
   std::snprintf(buf, sizeof buf, "time per file (import + clean-up): median %.1f ms, p99 %.1f ms, max %.1f ms; total %.1f s\n",
                 s.median_ms, s.p99_ms, s.max_ms, s.total_s);
+  t += buf;
+  std::snprintf(buf, sizeof buf, "CPU time per file (the converting process): median %.1f ms, p99 %.1f ms, max %.1f ms; total %.1f s\n",
+                s.cpu_median_ms, s.cpu_p99_ms, s.cpu_max_ms, s.cpu_total_s);
   t += buf;
   return t;
 }

@@ -52,12 +52,16 @@ struct ClipartRow {
   std::map<std::string, std::size_t> notes;              ///< import notes (strokes not imported, ...), by kind
   double ms = 0;                   ///< import + clean-up + write, measured in the converting process
   double wall_ms = 0;              ///< the process's wall clock, measured by the driver
+  /// The process's CPU time (user + system, wait4's rusage), measured by the
+  /// driver: independent of the machine's load, unlike ms and wall_ms.
+  double cpu_ms = 0;
 };
 
 struct ClipartSummary {
   std::size_t files = 0, ok = 0, rejected = 0, not_started = 0, curves_in = 0, curves_out = 0, polynomial = 0, rational = 0;
   std::map<std::string, std::size_t> rejected_by_reason, changes_by_kind, notes_by_kind;
   double median_ms = 0, p99_ms = 0, max_ms = 0, total_s = 0;
+  double cpu_median_ms = 0, cpu_p99_ms = 0, cpu_max_ms = 0, cpu_total_s = 0;  ///< the same in CPU time (cpu_ms)
 };
 
 /// Where the Debian package openclipart-svg put its SVG files (the common
