@@ -49,7 +49,8 @@ class Progress : public ceres::IterationCallback {
     // last accepted one) so that the next round holds that element fixed.
     // Refusals while the radius is still adapting from its start (before the
     // first accepted step) do not count.
-    if (it.step_is_successful && round_start_pending) round_start = s_.certify.refused_triangles.size(), round_start_pending = false;
+    // (Ceres reports iteration 0, the start, as successful: it is no step.)
+    if (it.iteration > 0 && it.step_is_successful && round_start_pending) round_start = s_.certify.refused_triangles.size(), round_start_pending = false;
     if (irregular && !round_start_pending) {
       std::map<std::size_t, int> times;
       for (std::size_t i = round_start; i < s_.certify.refused_triangles.size(); ++i)
@@ -155,7 +156,18 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  // The LM step: conjugate gradients on the normal equations (CGNR) with a
+  // Jacobi preconditioner, ended by Ceres' inexact-Newton forcing rule, not a
+  // sparse Cholesky factorisation. Measured (perf, C1000 float, 4 remeshing
+  // iterations): the factorisation grows superlinearly with the element
+  // count: ~16 ms per factorisation at 2,300 elements, ~1 s at 24,600 (AMD
+  // ordering, Eigen's simplicial LDL^T; 46 % of all CPU; with CHOLMOD it ran
+  // supernodal on ATLAS with OpenMP threads, not single-threaded). CGNR: C1000
+  // 44.4 -> 22.2 CPU s at the same accepted steps and the same quality
+  // figures (min scaled Jacobian 3.07e-4 both, max E_conf 1,813 vs 1,810).
+  // The step is inexact either way (LM); every candidate is still certified.
+  so.linear_solver_type = ceres::CGNR;
+  so.preconditioner_type = ceres::JACOBI;
   so.max_num_iterations = opt.iterations;
   so.function_tolerance = opt.function_tolerance;
   // A refused (irregular) candidate shrinks the radius (Ceres halves it, then
@@ -168,6 +180,7 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   Progress progress(st, opt.progress);
+  if (opt.initial_radius > 0) so.initial_trust_region_radius = progress.radius = opt.initial_radius;
   so.callbacks.push_back(&progress);
   // Rounds: a global step is limited by the element closest to folding (the
   // trust region shrinks for everyone when one element refuses). A solve
@@ -230,6 +243,7 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   if (st.reverted)
     for (std::size_t b = 0; b < start.size(); ++b) model.blocks()[b].value = start[b];
   st.objective_after = energy_figures(model).objective;
+  st.final_radius = progress.radius;
   st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return st;
 }

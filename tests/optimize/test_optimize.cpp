@@ -200,16 +200,16 @@ TYPED_TEST(OptimizeTyped, QualityFiguresOnFixture) {
   std::printf("[ figures  ] %s: min SJ %.9g -> %.9g, E_conf mean %.9g -> %.9g, max %.9g -> %.9g\n",
               TypeParam::name, b.sj_min, a.sj_min, b.econf_mean, a.econf_mean, b.econf_max, a.econf_max);
   EXPECT_EQ(a.elements, 116u);
-  // Pinned (this build's Ceres, single-threaded; exact: short free choices,
-  // backends/short_choices.hpp); relative 1e-6.
+  // Pinned (this build's Ceres, single-threaded, CGNR steps; exact: short
+  // free choices, backends/short_choices.hpp); relative 1e-6.
   const bool exact = !is_float<TypeParam>();
   auto near = [](double got, double want) { EXPECT_NEAR(got, want, 1e-6 * std::fabs(want)); };
   near(b.sj_min, exact ? 3.12967033e-05 : 2.68319735e-05);
-  near(a.sj_min, exact ? 0.0137067079 : 0.0139372566);
+  near(a.sj_min, exact ? 0.0140899621 : 0.0138316772);
   near(b.econf_mean, exact ? 122.293765 : 110.429825);
-  near(a.econf_mean, exact ? 5.58942668 : 5.41397395);
+  near(a.econf_mean, exact ? 5.55843491 : 5.40474775);
   near(b.econf_max, exact ? 2630.11447 : 2606.43635);
-  near(a.econf_max, exact ? 30.2913679 : 28.3719119);
+  near(a.econf_max, exact ? 29.8597507 : 28.3189482);
 }
 
 /// A free interior vertex of triangle t's corner k, if any.
