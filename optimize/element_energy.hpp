@@ -28,6 +28,14 @@ inline constexpr double kResidualFloor = 1e-12;
 /// of the weight 0 one; 1 is used.
 inline constexpr double kDetUniformityWeight = 1.0;
 
+/// A per-thread scratch vector of T (slot < 8); its contents are the caller's
+/// until the next call with the same slot.
+template <class T>
+std::vector<T>& scratch_buffer(int slot) {
+  thread_local std::array<std::vector<T>, 8> buffers;
+  return buffers[std::size_t(slot)];
+}
+
 struct ElementEnergy {
   const MeshModel* model = nullptr;
   const BasisTable* basis = nullptr;
@@ -79,7 +87,13 @@ struct ElementEnergy {
           break;
       }
     }
-    std::vector<T> ex(std::size_t(n + 1)), ey(ex.size()), ew(ex.size());
+    // Per-thread scratch (one set per number type): the cost function runs
+    // once per element, Jet lane group and solver iteration, and allocating
+    // these per call was ~10 % of the instructions (callgrind, C100).
+    std::vector<T>& ex = scratch_buffer<T>(0);
+    std::vector<T>& ey = scratch_buffer<T>(1);
+    std::vector<T>& ew = scratch_buffer<T>(2);
+    ex.resize(std::size_t(n + 1)), ey.resize(ex.size()), ew.resize(ex.size());
     const std::size_t per = triangle_point_count(n);
     for (int k = 0; k < 3; ++k) {
       const EdgeVar& e = m.edges()[std::size_t(m.triangle_refs()[t].edge[std::size_t(k)])];
@@ -131,7 +145,11 @@ struct ElementEnergy {
   template <class T>
   bool operator()(T const* const* params, T* residuals) const {
     const std::size_t per = basis->per, K = basis->rule.size();
-    std::vector<T> x(per), y(per), w(model->rational() ? per : 0), det(K);
+    std::vector<T>& x = scratch_buffer<T>(3);
+    std::vector<T>& y = scratch_buffer<T>(4);
+    std::vector<T>& w = scratch_buffer<T>(5);
+    std::vector<T>& det = scratch_buffer<T>(6);
+    x.resize(per), y.resize(per), w.resize(model->rational() ? per : 0), det.resize(K);
     net(params, x.data(), y.data(), w.data());
     T mean(0.0);
     for (std::size_t k = 0; k < K; ++k) {

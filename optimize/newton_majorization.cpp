@@ -30,7 +30,11 @@ struct ElementJacobians {
   bool operator()(T const* const* params, T* out) const {
     const BasisTable& B = *E.basis;
     const std::size_t K = B.rule.size();
-    std::vector<T> x(B.per), y(B.per), w(E.model->rational() ? B.per : 0), det(K);
+    std::vector<T>& x = scratch_buffer<T>(3);  // as ElementEnergy::operator() (no allocation per call)
+    std::vector<T>& y = scratch_buffer<T>(4);
+    std::vector<T>& w = scratch_buffer<T>(5);
+    std::vector<T>& det = scratch_buffer<T>(6);
+    x.resize(B.per), y.resize(B.per), w.resize(E.model->rational() ? B.per : 0), det.resize(K);
     E.net(params, x.data(), y.data(), w.data());
     T mean(0.0);
     for (std::size_t k = 0; k < K; ++k) {
