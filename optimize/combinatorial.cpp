@@ -47,7 +47,6 @@ RemeshResult remesh(const Mesh<Rational>& input, const CurveSet& curves, const R
     st.e_limit_start = e.empty() ? 0 : *std::max_element(e.begin(), e.end());
   }
   const ModelOptions mo{opt.keep_straight, opt.doubles};
-  GeometricOptions geometric = opt.geometric;
   for (int it = 0; it < opt.iterations; ++it) {
     RemeshIteration ri;
     // E_limit (App. C.2) starts at the initial max E_conf and is halved per
@@ -81,13 +80,8 @@ RemeshResult remesh(const Mesh<Rational>& input, const CurveSet& curves, const R
     if (opt.geometric.iterations > 0) {
       try {
         MeshModel model(mesh, curves, mo);
-        const GeometricStats g = opt.newton ? optimize_geometry_newton(model, geometric)
-                                            : optimize_geometry_ceres(model, geometric);
-        // The next phase starts from this phase's final trust region radius,
-        // not Ceres' 1e4: from 1e4 every phase spent 5-6 of its 10 steps
-        // refused as irregular before the radius fitted the mesh (C100 float,
-        // 4 iterations: 16 accepted / 24 refused; carried: 33 / 6).
-        geometric.initial_radius = g.final_radius;
+        const GeometricStats g = opt.newton ? optimize_geometry_newton(model, opt.geometric)
+                                            : optimize_geometry_ceres(model, opt.geometric);
         add(st.geometric, g);
         if (g.reverted) {
           r.reason = "geometric optimisation: the final state failed re-certification (reverted)";

@@ -180,7 +180,6 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   Progress progress(st, opt.progress);
-  if (opt.initial_radius > 0) so.initial_trust_region_radius = progress.radius = opt.initial_radius;
   so.callbacks.push_back(&progress);
   // Rounds: a global step is limited by the element closest to folding (the
   // trust region shrinks for everyone when one element refuses). A solve
@@ -243,7 +242,6 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   if (st.reverted)
     for (std::size_t b = 0; b < start.size(); ++b) model.blocks()[b].value = start[b];
   st.objective_after = energy_figures(model).objective;
-  st.final_radius = progress.radius;
   st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return st;
 }

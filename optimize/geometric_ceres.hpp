@@ -21,10 +21,6 @@ struct GeometricOptions {
   int iterations = 50;                ///< Ceres iterations (--iterations)
   double function_tolerance = 1e-9;   ///< relative decrease of the objective that ends the solve
   bool progress = false;              ///< one line per iteration on stderr
-  /// Ceres' initial trust region radius; 0: Ceres' default (1e4). The
-  /// remeshing loop passes the previous phase's final radius (see
-  /// GeometricStats::final_radius).
-  double initial_radius = 0;
 };
 
 struct GeometricStats {
@@ -39,7 +35,6 @@ struct GeometricStats {
   std::string termination;
   CertifyStats certify;
   bool reverted = false;        ///< the final state failed re-certification: input kept (never expected)
-  double final_radius = 0;      ///< the trust region radius at the end (the next phase's start)
 };
 
 /// Optimises the model's blocks in place; the final state is re-certified
