@@ -5,6 +5,8 @@
 #include <CGAL/mpq_class.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cfloat>
 #include <climits>
 #include <stdexcept>
@@ -78,6 +80,15 @@ thread_local Scratch scratch;
 
 /// Widens [q, q] by k ulps on each side.
 std::pair<double, double> widen(double q, int k) {
+  // Far from 0 and from the overflow threshold, k ulps towards an infinity
+  // or towards 0 are k steps of the bit pattern (the doubles of one sign are
+  // ordered as their patterns): the same interval as k nextafter() calls,
+  // which cost 11 % of rbg/exact on rational D (callgrind).
+  if (const double a = std::fabs(q); a > 1e-300 && a < 1e300) {
+    const auto b = std::bit_cast<std::uint64_t>(q);
+    const auto up = std::bit_cast<double>(b + std::uint64_t(k)), down = std::bit_cast<double>(b - std::uint64_t(k));
+    return q > 0 ? std::make_pair(down, up) : std::make_pair(up, down);
+  }
   double lo = q, hi = q;
   for (int i = 0; i < k; ++i) {
     lo = std::nextafter(lo, -HUGE_VAL);
