@@ -780,7 +780,10 @@ struct RbgConstruction {
       // 7 of 765 rbg-conepair nets that met the premise as checked here
       // (Lemma 4 sectors, Lemmas 5-6 simple net) were certified irregular by
       // the verifier (det J < 0 near a corner of the curve edge; docs/design.md).
-      auto acceptable = [&](const Placement& x) {
+      // The net built here is kept with the placement: step (4) needs the
+      // same net (same points, rows and q), and building it again from its
+      // line intersections was a tenth of rbg-conepair/exact on rational D.
+      auto acceptable = [&](Placement& x) {
         const int deg = int(f.p.size()) - 1;
         std::vector<V> net(triangle_point_count(deg));
         std::vector<FT> w;
@@ -789,8 +792,10 @@ struct RbgConstruction {
           return false;
         std::string where;
         if (deg > float_fallback::kMaxCertifiedDegree ||
-            float_fallback::det_certificate(net.data(), w.data(), deg, where) == 1)
+            float_fallback::det_certificate(net.data(), w.data(), deg, where) == 1) {
+          x.net = std::move(net);
           return true;
+        }
         if (ctx.appendix_uncertified_placements) ++*ctx.appendix_uncertified_placements;
         return false;
       };
@@ -1101,7 +1106,10 @@ struct RbgConstruction {
     if (w.empty()) w.assign(c.size(), FT(1));
     const int n = int(c.size()) - 1;
     bool net_ok;
-    if constexpr (std::is_same_v<B, ExactBackend>) {
+    if (pl->net.size() == triangle_point_count(n)) {  // built and checked by place() (App. A)
+      std::copy(pl->net.begin(), pl->net.end(), net);
+      net_ok = true;
+    } else if constexpr (std::is_same_v<B, ExactBackend>) {
       net_ok = pl->sec33 && n >= 2 ? rbg::sec33_net_exact(c, pl->tip, pl->d, pl->q, pl->q_complete, net)
                                    : complete_curved_net<B>(c, pl->tip, pl->rows ? *pl->rows : pl->d, pl->q, net);
     } else {

@@ -41,6 +41,9 @@ struct SidePlacement {
   std::optional<FT> height{};    ///< n.(tip - p_0) when the placement computed it
   FT mu{};                       ///< the context it was made in
   int o_point = -1;
+  /// The element net when the placement built it to be checked (App. A:
+  /// RbgConstruction::place()); step (4) then uses it instead of building it again.
+  std::vector<Vec2<FT>> net{};
 };
 
 template <Backend B>
