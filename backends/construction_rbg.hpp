@@ -528,10 +528,25 @@ inline std::optional<Vec2<ExactQ>> short_tip(const std::vector<HalfPlane<ExactQ>
     if (ExactBackend::sign_cross_diff(t, h.a, h.u) >= 0) return std::nullopt;
   for (const Vec2<ExactQ>* e : {&p0, &pn})
     if (ExactBackend::sign_dot(nn, t - *e) <= 0) return std::nullopt;
+  // Lemma 7's slab, decided on enclosures where they prove it (the exact dot
+  // products of the long axis with the control points were 4 % of rbg/exact
+  // on rational D), exactly otherwise: the same decision.
   const std::size_t n = c.size() - 1;
-  const ExactQ level = dot(d, t);
-  if (cmp(level, ExactQ(dot(d, c[0] + c[1]) / 2)) < 0 || cmp(level, ExactQ(dot(d, c[n - 1] + c[n]) / 2)) > 0)
-    return std::nullopt;
+  int below, above;  // d.t < d.(c_0 + c_1)/2, d.t > d.(c_{n-1} + c_n)/2; 0: undecided
+  {
+    using namespace exact_iv;
+    const IvVec D = enclose(d), T = enclose(t);
+    Protect guard;
+    const Iv level = dot(D, T);
+    below = certain_order(level, dot(D, enclose(c[0]) + enclose(c[1])) / 2);
+    above = certain_order(level, dot(D, enclose(c[n - 1]) + enclose(c[n])) / 2);
+  }
+  if (below < 0 || above > 0) return std::nullopt;
+  if (below == 0 || above == 0) {
+    const ExactQ level = dot(d, t);
+    if (below == 0 && cmp(level, ExactQ(dot(d, c[0] + c[1]) / 2)) < 0) return std::nullopt;
+    if (above == 0 && cmp(level, ExactQ(dot(d, c[n - 1] + c[n]) / 2)) > 0) return std::nullopt;
+  }
   return t;
 }
 
