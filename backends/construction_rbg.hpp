@@ -700,6 +700,54 @@ inline bool sec33_net_exact(const Poly<ExactQ>& c, const Vec2<ExactQ>& o, const 
   return true;
 }
 
+/// The net of an App. A placement in exact numbers: the same points as
+/// complete_curved_net() (columns through q_i parallel to p_0 tip, rows
+/// through h_m parallel to L), without its line intersections. App. A puts
+/// every q_i on L, q_0 on the line p_0 tip and q_{n-1} on the line p_n tip
+/// (the tip is where those lines meet, rbg_appendix_placement.hpp), so in the
+/// triangle tip, q_0, q_{n-1} the column through q_m (parallel to tip - q_0)
+/// meets p_n tip at h_m = q_{n-1} + r_m (tip - q_{n-1}), r_m = (s_{n-1} - s_m) /
+/// (s_{n-1} - s_0) with s a coordinate along L (intercept theorem), and the
+/// row through h_m meets the column through q_i at h_m + (q_i - q_m) (rows
+/// parallel to L, columns parallel to each other). Exact: the same
+/// rationals. The line intersections were a tenth of rbg-conepair/exact on
+/// rational D. False if q_0 and q_{n-1} coincide (not an App. A placement).
+inline bool appendix_net_exact(const Poly<ExactQ>& c, const Vec2<ExactQ>& tip, const std::vector<Vec2<ExactQ>>& q,
+                               Vec2<ExactQ>* net) {
+  using V = Vec2<ExactQ>;
+  const int n = int(c.size()) - 1;
+  if (n < 2 || q.size() != std::size_t(n)) return false;
+  auto put = [&](int i, int j, const V& v) { net[bernstein_index(n, n - i - j, i)] = v; };
+  const V& q0 = q.front();
+  const V& ql = q.back();
+  const bool use_x = sgn(ExactQ(ql.x - q0.x)) != 0;
+  auto s = [&](const V& v) -> const ExactQ& { return use_x ? v.x : v.y; };
+  const ExactQ span = s(ql) - s(q0);
+  if (sgn(span) == 0) return false;
+  for (int i = 0; i <= n; ++i) put(i, 0, c[std::size_t(i)]);
+  const V up = tip - ql;
+  std::vector<V> h(static_cast<std::size_t>(n));
+  h[0] = tip;
+  h[std::size_t(n - 1)] = ql;
+  for (int m = 1; m <= n - 2; ++m) {
+    const ExactQ r = (s(ql) - s(q[std::size_t(m)])) / span;
+    h[std::size_t(m)] = V(ExactQ(ql.x + r * up.x), ExactQ(ql.y + r * up.y));
+  }
+  // x_{i,m} for 0 <= i <= m <= n-1, stored as p_{i, n-m} (complete_curved_net()'s layout).
+  for (int m = 0; m <= n - 1; ++m)
+    for (int i = 0; i <= m; ++i) {
+      if (i == m) put(i, n - m, h[std::size_t(m)]);
+      else if (m == n - 1) put(i, n - m, q[std::size_t(i)]);
+      else {
+        const V& qi = q[std::size_t(i)];
+        const V& qm = q[std::size_t(m)];
+        const V& hm = h[std::size_t(m)];
+        put(i, n - m, V(ExactQ(hm.x + (qi.x - qm.x)), ExactQ(hm.y + (qi.y - qm.y))));
+      }
+    }
+  return true;
+}
+
 /// Exact convex hull (counter-clockwise, no collinear vertices) with the
 /// positions of two marked points in it (-1 if not a strict vertex).
 template <Backend B>
@@ -783,8 +831,12 @@ struct RbgConstruction {
       const bool vis = Id == ConstructionId::rbg_visibility;
       // Filtered numbers decide exactly and evaluate in GMP only ties (and,
       // for the exact backend, the winning placement): the exact placement's
-      // numbers, or doubles within their intervals (lazy_numbers.hpp).
-      auto row = rbg::place_appendix_filtered<B>(f, delta, vis);
+      // numbers, or doubles within their intervals (lazy_numbers.hpp). The
+      // exact backend places in the unnormalised chord frame (delta / w =
+      // mu w / w_hat: the same rationals, rbg_appendix_placement.hpp).
+      std::optional<FT> delta_per_w;
+      if constexpr (std::is_same_v<B, ExactBackend>) delta_per_w = ctx.mu * (w0 / p.w_hat);
+      auto row = rbg::place_appendix_filtered<B>(f, delta, vis, delta_per_w ? &*delta_per_w : nullptr);
       const V& n = f.axis.n;
       auto lower = [&](const V& tip) { return !sec33 || B::compare(dot(n, tip), dot(n, sec33->tip)) < 0; };
       // A rounding backend keeps App. A's doubles only if their net meets
@@ -1094,7 +1146,10 @@ struct RbgConstruction {
   /// its lines are parallel (rounding only).
   static bool build_net(const rbg::SideFrame<B>& f, const Placement& pl, V* net, std::vector<FT>& weights) {
     const int n = int(f.p.size()) - 1;
-    if (!complete_curved_net<B>(f.p, pl.tip, pl.rows ? *pl.rows : f.axis.d, pl.q, net)) return false;
+    bool built = false;
+    if constexpr (std::is_same_v<B, ExactBackend>)  // an App. A placement (rows along its chord frame's L)
+      if (pl.rows && !pl.sec33) built = rbg::appendix_net_exact(f.p, pl.tip, pl.q, net);
+    if (!built && !complete_curved_net<B>(f.p, pl.tip, pl.rows ? *pl.rows : f.axis.d, pl.q, net)) return false;
     weights.assign(triangle_point_count(n), FT(1));
     for (int j = 0; j <= n; ++j) weights[bernstein_index(n, n - j, j)] = f.w[std::size_t(j)];
     return true;

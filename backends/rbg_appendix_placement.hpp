@@ -312,28 +312,39 @@ struct SecondRow {
 /// 3 of 100 rational A instances got an element the verifier certifies
 /// irregular although its net passed the Theorem 1 self-check; see
 /// docs/design.md.)
+///
+/// Without `unit_d` the frame's d is the chord itself (not divided by its
+/// 1-norm): the lines L(t), their order and every point built on them are the
+/// same, with t and s scaled by 1/|c|_1 (so the caller passes delta in those
+/// units: mu w^2/w_hat / w = mu w / w_hat). For exact numbers this keeps the
+/// normalisation's long quotient out of every bound, crossing and point
+/// (filtered numbers evaluate ties and results exactly: shorter numbers,
+/// the same rationals).
 template <PlacementNumbers B, class Frame>
-std::optional<LineFrame<B>> line_frame(const Frame& f) {
+std::optional<LineFrame<B>> line_frame(const Frame& f, bool unit_d = true) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
   const V c = f.p.back() - f.p.front();
   for (const Poly<FT>* pts : {&f.p, &f.aux})
     for (std::size_t i = 0; i + 1 < pts->size(); ++i)
       if (B::sign_dot(c, (*pts)[i + 1] - (*pts)[i]) <= 0) return std::nullopt;
-  const V d = c / B::norm(c);
+  const V d = unit_d ? V(c / B::norm(c)) : c;
   return LineFrame<B>{f.p.front(), d, perp(d), cross(d, perp(d))};
 }
 
 /// The App. A placement (header comment) for one side, or nullopt when no
 /// candidate is valid (the caller falls back to Sec. 3.3). `Frame` is the
 /// rbg side frame (construction_rbg.hpp: p, aux, vp, vm, avp, avm, axis).
+/// Without `unit_d` (line_frame()), delta is in the chord frame's units
+/// (delta / w) and the result's d is the chord: the same tip and q.
 template <PlacementNumbers B, class Frame>
-std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT& delta, bool visibility) {
+std::optional<SecondRow<B>> place_appendix(const Frame& f, const typename B::FT& delta, bool visibility,
+                                           bool unit_d = true) {
   using FT = typename B::FT;
   using V = Vec2<FT>;
   const std::size_t n = f.p.size() - 1;
   if (n < 2) return std::nullopt;
-  const auto frame = line_frame<B>(f);
+  const auto frame = line_frame<B>(f, unit_d);
   if (!frame || B::compare(frame->det, FT(0)) <= 0) return std::nullopt;
   const LineFrame<B>& fr = *frame;
 
@@ -511,12 +522,23 @@ std::optional<SecondRow<B>> place_appendix_exactly(const Frame& f, const typenam
 /// rounding backend doubles within the intervals of the exact placement,
 /// which the caller certifies (Theorem 1's premise on the net) before use
 /// and replaces by place_appendix_exactly()'s where that fails.
+///
+/// For ExactBackend the placement runs in the chord frame without
+/// normalisation (line_frame(), `unit_d`), with delta / w for delta (w the
+/// chord's 1-norm): the same rationals for the tip and q, built from shorter
+/// numbers (a third of rbg-conepair/exact's instructions on rational D were
+/// exact evaluations of placements and of their nets' line intersections
+/// with the normalised d); the rows' direction d is then the chord, which
+/// the net uses only as a direction (Theorem 1: rows parallel to d). A
+/// rounding backend keeps the normalised frame (its doubles unchanged).
 template <Backend B, class Frame>
-std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility) {
+std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility,
+                                                    const typename B::FT* delta_per_w = nullptr) {
   using V = Vec2<typename B::FT>;
   using L = LazyNumbers;
   const auto e = copy_frame<L::FT>(f, [](const V& v) { return L::of(v); });
-  const auto row = place_appendix<L>(e, L::of(delta), visibility);
+  const bool unit_d = !std::is_same_v<B, ExactBackend> || !delta_per_w;
+  const auto row = place_appendix<L>(e, L::of(unit_d ? delta : *delta_per_w), visibility, unit_d);
   if (!row) return std::nullopt;
   auto back = [](const Vec2<L::FT>& v) {
     if constexpr (std::is_same_v<B, ExactBackend>) return V{L::exact(v.x), L::exact(v.y)};

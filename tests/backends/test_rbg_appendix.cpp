@@ -72,6 +72,60 @@ TEST(RbgAppendix, ConePairCandidatesOfTheArchAreTheHandComputedOnes) {
   EXPECT_EQ(counted, 1u);
 }
 
+TEST(RbgAppendix, ChordFrameGivesTheSamePlacementAsTheUnitFrame) {
+  // line_frame() without `unit_d` (the exact backend's frame): with delta / w
+  // for delta the same tip and q, rationals equal, and d the chord itself;
+  // the same through filtered numbers (place_appendix_filtered()).
+  const auto ctx = context();
+  auto check = [&](const Piece<B>& p, int side) {
+    const auto f = Conepair::frame(p, side, ctx);
+    if (!f) return 0;
+    const Vec2<Q> chord = f->p.back() - f->p.front();
+    const Q w = B::norm(chord);
+    const Q delta = ctx.mu * (w * w / p.w_hat), delta_w = ctx.mu * (w / p.w_hat);
+    int placed = 0;
+    for (bool vis : {false, true}) {
+      const auto unit = rbg::place_appendix<B>(*f, delta, vis);
+      const auto raw = rbg::place_appendix<B>(*f, delta_w, vis, false);
+      const auto lazy = rbg::place_appendix_filtered<B>(*f, delta, vis, &delta_w);
+      EXPECT_EQ(bool(unit), bool(raw));
+      EXPECT_EQ(bool(unit), bool(lazy));
+      if (!unit || !raw || !lazy) continue;
+      ++placed;
+      EXPECT_EQ(str(raw->tip), str(unit->tip));
+      EXPECT_EQ(raw->q, unit->q);
+      EXPECT_EQ(str(raw->d), str(chord));
+      EXPECT_EQ(str(lazy->tip), str(unit->tip));
+      EXPECT_EQ(lazy->q, unit->q);
+      EXPECT_EQ(str(lazy->d), str(chord));
+      // The closed-form net of an App. A placement is complete_curved_net()'s.
+      const int n = int(f->p.size()) - 1;
+      std::vector<Vec2<Q>> a(triangle_point_count(n)), b(a.size());
+      const bool built_a = complete_curved_net<B>(f->p, unit->tip, unit->d, unit->q, a.data());
+      const bool built_b = rbg::appendix_net_exact(f->p, unit->tip, unit->q, b.data());
+      EXPECT_TRUE(built_a);
+      EXPECT_TRUE(built_b);
+      if (built_a && built_b) EXPECT_EQ(a, b);
+    }
+    return placed;
+  };
+  int placed = check(left_piece(kArch), 0);
+  for (const auto& inst : gen::named_instances("rbg-fig7")) {
+    SCOPED_TRACE(inst.name);
+    const auto& c = inst.set.curves.front();
+    Piece<B> p;
+    p.c = convert_poly<Q>(c.poles);
+    if (!c.is_polynomial()) {
+      const auto form = unit_end_weight_form(homogeneous(c));
+      p.c = convert_poly<Q>(form.p);
+      p.w.assign(form.w.begin(), form.w.end());
+    }
+    p.w_hat = B::norm(p.c.front() - p.c.back());
+    for (int side = 0; side < 2; ++side) placed += check(p, side);
+  }
+  EXPECT_GT(placed, 4);
+}
+
 TEST(RbgAppendix, Fig7ElementsAreNeverTallerThanSec33AndSometimesLess) {
   // RBG App. A: "less tall (and less distorted)" elements. Every side of
   // every Fig. 7 curve, every o: App. A's element is at most as tall as
