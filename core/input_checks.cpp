@@ -44,6 +44,16 @@ using Q = Rational;
 template <class FT> using V = Vec2<FT>;
 
 I to_i(const Q& q) {
+  // Most input numbers are doubles (file coordinates, their bisections):
+  // a dyadic with a numerator of at most 53 bits is exactly the double GMP
+  // converts it to, a point interval. Otherwise CGAL's enclosure (MPFR,
+  // about ten times the cost).
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  const std::size_t den_bits = mpz_sizeinbase(den, 2);
+  if (mpz_sizeinbase(num, 2) <= 53 && den_bits <= 1000 && mpz_scan1(den, 0) == den_bits - 1) {
+    const double d = mpq_get_d(q.get_mpq_t());
+    return I(d, d);
+  }
   const auto p = CGAL::to_interval(q);
   return I(p.first, p.second);
 }
