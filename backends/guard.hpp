@@ -47,17 +47,25 @@ Vec2<typename B::FT> paper_guard_point(const SideGuard<B>& g, const Poly<typenam
   return g.x + (mu * (w * w / w_hat)) * g.axis.n;
 }
 
+/// The guard's base x = L^+ cap L^- of the left side of c (Sec. 3.2), or
+/// the midpoint of p_0 p_n when the lines are parallel (a straight curve).
+template <Backend B>
+Vec2<typename B::FT> guard_base(const Poly<typename B::FT>& c, const CurveAxis<B>& ax) {
+  using FT = typename B::FT;
+  if (auto x = intersect_lines<B>(c.front(), ax.s_plus, c.back(), ax.s_minus)) return *x;
+  return (c.front() + c.back()) / FT(2);
+}
+
 /// Without `with_o` only x is computed (the exact backend first tries a
-/// short guard, piece.hpp's shorten_guard(), and computes o only if that fails).
+/// short guard, piece.hpp's short_guard(), and computes o only if that
+/// fails); without `with_x` neither (short_guard() needs x only in doubles,
+/// make_guarded() computes it exactly where the envelope or the formula
+/// needs it).
 template <Backend B>
 SideGuard<B> left_guard(const Poly<typename B::FT>& c, const CurveAxis<B>& ax, const typename B::FT& mu,
-                        const typename B::FT& w_hat, bool with_o = true) {
-  using FT = typename B::FT;
-  const auto& p0 = c.front();
-  const auto& pn = c.back();
+                        const typename B::FT& w_hat, bool with_o = true, bool with_x = true) {
   SideGuard<B> g{ax, {}, {}};
-  if (auto x = intersect_lines<B>(p0, ax.s_plus, pn, ax.s_minus)) g.x = *x;
-  else g.x = (p0 + pn) / FT(2);
+  if (with_x || with_o) g.x = guard_base<B>(c, ax);
   if (with_o) g.o = paper_guard_point<B>(g, c, mu, w_hat);
   return g;
 }

@@ -214,15 +214,40 @@ void set_envelope(Piece<B>& p) {
 /// strictly below o: with p_{n-1} = p_n - l s^+ - k s^- inside the triangle,
 /// k <= b where x = p_n - b s^-, while o - p_n has -s^- coefficient
 /// b + (o's b) > k. (Envelope convexity is checked by the caller.)
+///
+/// `x_exact`: whether g.x holds the exact x. If not, x is taken in doubles
+/// (the target only; exact x is an intersection of two lines through long
+/// points, and the wedge test does not need it: x lies on p_0 + a s^+ and
+/// on p_n + b s^-, so (o - x) x s^+ = (o - p_0) x s^+ and (o - x) x s^- =
+/// (o - p_n) x s^-), and computed exactly (into g.x) only where needed: an
+/// ill-conditioned intersection, or short input (below).
 inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>& c, const ExactBackend::FT& mu,
-                        const ExactBackend::FT& w_hat) {
+                        const ExactBackend::FT& w_hat, bool& x_exact) {
   using Q = ExactBackend::FT;
   using namespace short_choice;
   const double p0x = to_double(c.front().x), p0y = to_double(c.front().y), pnx = to_double(c.back().x),
                pny = to_double(c.back().y);
   const double w = std::abs(p0x - pnx) + std::abs(p0y - pny);
   const double h = to_double(mu) * (w * w / to_double(w_hat));
-  const double nx = to_double(g.axis.n.x), ny = to_double(g.axis.n.y), xx = to_double(g.x.x), xy = to_double(g.x.y);
+  const double spx = to_double(g.axis.s_plus.x), spy = to_double(g.axis.s_plus.y),
+               smx = to_double(g.axis.s_minus.x), smy = to_double(g.axis.s_minus.y);
+  auto exact_x = [&] {
+    if (!x_exact) g.x = guard_base<ExactBackend>(c, g.axis);
+    x_exact = true;
+  };
+  double xx = 0, xy = 0;
+  if (!x_exact) {
+    const double den = spx * smy - spy * smx;
+    if (std::abs(den) > 0x1p-20 * (std::abs(spx) + std::abs(spy)) * (std::abs(smx) + std::abs(smy)) &&
+        std::isfinite(den)) {
+      const double a = ((pnx - p0x) * smy - (pny - p0y) * smx) / den;
+      xx = p0x + a * spx, xy = p0y + a * spy;
+    } else {
+      exact_x();  // nearly parallel sides: the doubles would misplace x
+    }
+  }
+  if (x_exact) xx = to_double(g.x.x), xy = to_double(g.x.y);
+  const double nx = to_double(g.axis.n.x), ny = to_double(g.axis.n.y);
   const double ox = xx + h * nx, oy = xy + h * ny;                                  // the paper's o
   const double sx = xx + (127.0 / 128) * h * nx, sy = xy + (127.0 / 128) * h * ny;   // o*
   auto dist = [&](double ax, double ay, double ux, double uy) { return distance_to_line(sx, sy, ax, ay, ux, uy); };
@@ -231,14 +256,20 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>
                              dist(p0x, p0y, ox - p0x, oy - p0y), dist(pnx, pny, ox - pnx, oy - pny)});
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(sx) || !std::isfinite(sy)) return false;
-  Vec2<Q> o = convert<Q>(grid_point(sx, sy, *k));
-  // Strictly in W: cross(s^+, o - x) > 0 and cross(s^-, o - x) > 0.
-  if (ExactBackend::sign_cross_diff(o, g.x, g.axis.s_plus) >= 0 ||
-      ExactBackend::sign_cross_diff(o, g.x, g.axis.s_minus) >= 0)
+  const double gx = std::ldexp(std::nearbyint(std::ldexp(sx, *k)), -*k), gy = std::ldexp(std::nearbyint(std::ldexp(sy, *k)), -*k);
+  if (!std::isfinite(gx) || !std::isfinite(gy)) return false;
+  Vec2<Q> o{Q(gx), Q(gy)};  // grid_point(), exactly, without GMP
+  // Strictly in W: cross(s^+, o - x) > 0 and cross(s^-, o - x) > 0 (see above).
+  if (ExactBackend::sign_cross_diff(o, c.front(), g.axis.s_plus) >= 0 ||
+      ExactBackend::sign_cross_diff(o, c.back(), g.axis.s_minus) >= 0)
     return false;
   // Short input (integers, small fractions) can make the formula's point
-  // shorter than the grid's: then it is kept.
-  if (bits(g.x) < bits(o)) {
+  // shorter than the grid's: then it is kept. (Double input makes x an
+  // intersection of ~110-bit numbers, never shorter than a grid point.)
+  const std::size_t input_bits =
+      std::max({bits(c.front()), bits(c.back()), bits(g.axis.s_plus), bits(g.axis.s_minus)});
+  if (input_bits <= 32) exact_x();
+  if (x_exact && bits(g.x) < bits(o)) {
     Vec2<Q> f = paper_guard_point<ExactBackend>(g, c, mu, w_hat);
     if (bits(f) <= bits(o)) o = std::move(f);
   }
@@ -285,13 +316,23 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
   rax.s_plus = -ax->s_plus;
   rax.d = -ax->d;
   rax.n = -ax->n;
-  p.left = left_guard<B>(p.c, *ax, mu, p.w_hat, !exact || !short_choices);
-  p.right = left_guard<B>(rc, rax, mu, p.w_hat, !exact || !short_choices);
+  const bool lazy = exact && short_choices;  // x exactly only where needed (short_guard())
+  p.left = left_guard<B>(p.c, *ax, mu, p.w_hat, !lazy, !lazy);
+  p.right = left_guard<B>(rc, rax, mu, p.w_hat, !lazy, !lazy);
   if constexpr (exact) if (short_choices) {
     // Short guards (issue 10), kept only if the envelope's Def. 3.5
     // properties hold for them exactly; else the formula's guards.
-    const bool short_left = detail::short_guard(p.left, p.c, mu, p.w_hat);
-    const bool short_right = detail::short_guard(p.right, rc, mu, p.w_hat);
+    bool x_left = false, x_right = false;
+    auto exact_x = [&](int side) {
+      bool& known = side == 0 ? x_left : x_right;
+      if (!known) (side == 0 ? p.left : p.right).x = guard_base<B>(side == 0 ? p.c : rc, (side == 0 ? p.left : p.right).axis);
+      known = true;
+    };
+    const bool short_left = detail::short_guard(p.left, p.c, mu, p.w_hat, x_left);
+    const bool short_right = detail::short_guard(p.right, rc, mu, p.w_hat, x_right);
+    // The one-sided envelope keeps x as its corner (set_envelope()).
+    if (!p.guard_left || !short_left) exact_x(0);
+    if (!p.guard_right || !short_right) exact_x(1);
     if (!short_left) p.left.o = paper_guard_point<B>(p.left, p.c, mu, p.w_hat);
     if (!short_right) p.right.o = paper_guard_point<B>(p.right, rc, mu, p.w_hat);
     bool ok = true;
@@ -306,8 +347,8 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
       ok = B::orientation(E[3], E[0], E[1]) > 0 && B::orientation(E[1], E[2], E[3]) > 0;
     }
     if (!ok) {
-      if (short_left) p.left.o = paper_guard_point<B>(p.left, p.c, mu, p.w_hat);
-      if (short_right) p.right.o = paper_guard_point<B>(p.right, rc, mu, p.w_hat);
+      if (short_left) exact_x(0), p.left.o = paper_guard_point<B>(p.left, p.c, mu, p.w_hat);
+      if (short_right) exact_x(1), p.right.o = paper_guard_point<B>(p.right, rc, mu, p.w_hat);
     }
   }
   detail::set_envelope(p);

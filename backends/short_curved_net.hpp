@@ -63,15 +63,19 @@ inline bool short_curved_element_net(const Poly<InlineRational>& c, const SideGu
   using D = Vec2<double>;
   const int n = int(c.size()) - 1;
   if (n < 2) return false;
-  // 1. The paper's net in doubles.
-  const Poly<double> cd = convert_poly<double>(c);
+  // 1. The paper's net in doubles (approximate conversions: a target only;
+  // nearest() would round long pieces exactly through GMP).
+  auto approx = [](const V& p) { return D(to_double(p.x), to_double(p.y)); };
+  Poly<double> cd;
+  cd.reserve(c.size());
+  for (const V& p : c) cd.push_back(approx(p));
   SideGuard<FloatBackend> gd;
-  gd.axis.s_minus = convert<double>(g.axis.s_minus);
-  gd.axis.s_plus = convert<double>(g.axis.s_plus);
-  gd.axis.d = convert<double>(g.axis.d);
-  gd.axis.n = convert<double>(g.axis.n);
-  gd.x = convert<double>(g.x);
-  gd.o = convert<double>(g.o);
+  gd.axis.s_minus = approx(g.axis.s_minus);
+  gd.axis.s_plus = approx(g.axis.s_plus);
+  gd.axis.d = approx(g.axis.d);
+  gd.axis.n = approx(g.axis.n);
+  gd.x = approx(g.x);
+  gd.o = approx(g.o);
   const std::size_t m = triangle_point_count(n);
   std::vector<D> dn(m);
   if (!curved_element_net<FloatBackend>(cd, gd, dn.data())) return false;
@@ -110,7 +114,7 @@ inline bool short_curved_element_net(const Poly<InlineRational>& c, const SideGu
   for (int attempt = 0; attempt < 3; ++attempt) {
     // The grid: 2^-4 of the shortest control vector, 2^-8 finer per retry
     // (the coarsest grid that keeps the premise gives the shortest numbers).
-    const double radius = std::ldexp(shortest, -4 - 8 * attempt);
+    const double radius = std::ldexp(shortest, -6 - 8 * attempt);
     const int k = detail::grid_exponent(radius);
     // 2. Exact first row and tip.
     for (int i = 0; i <= n; ++i) net[bernstein_index(n, n - i, i)] = c[std::size_t(i)];

@@ -205,12 +205,12 @@ TYPED_TEST(OptimizeTyped, QualityFiguresOnFixture) {
   // relative 1e-6.
   const bool exact = !is_float<TypeParam>();
   auto near = [](double got, double want) { EXPECT_NEAR(got, want, 1e-6 * std::fabs(want)); };
-  near(b.sj_min, exact ? 2.78103957e-05 : 2.68319735e-05);
-  near(a.sj_min, exact ? 0.01391308 : 0.0138316772);
-  near(b.econf_mean, exact ? 106.80433 : 110.429825);
-  near(a.econf_mean, exact ? 5.54683931 : 5.40474775);
-  near(b.econf_max, exact ? 3046.45274 : 2606.43635);
-  near(a.econf_max, exact ? 28.9669465 : 28.3189482);
+  near(b.sj_min, exact ? 2.78161823e-05 : 2.68319735e-05);
+  near(a.sj_min, exact ? 0.013914229 : 0.0138316772);
+  near(b.econf_mean, exact ? 106.3422 : 110.429825);
+  near(a.econf_mean, exact ? 5.54684666 : 5.40474775);
+  near(b.econf_max, exact ? 3016.24363 : 2606.43635);
+  near(a.econf_max, exact ? 28.9689725 : 28.3189482);
 }
 
 /// A free interior vertex of triangle t's corner k, if any.
