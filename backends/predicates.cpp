@@ -48,6 +48,18 @@ constexpr double kUnderflowGuard = 1e-290;
 constexpr double kU = 1.1102230246251565e-16;  // 2^-53
 constexpr double kTwoProductBound = (3.0 + 16.0 * kU) * kU;
 
+/// The semi-static filter on l - r, with l and r the two rounded products of
+/// a 2x2 determinant or dot product: its sign when certain, else 2.
+int filtered_sign(double l, double r) {
+  const double det = l - r;
+  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
+  if (bound > kUnderflowGuard && std::isfinite(bound)) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return 2;
+}
+
 }  // namespace
 
 // Exact signs of small polynomial expressions in doubles without GMP, by
@@ -115,12 +127,7 @@ bool as_doubles(const std::array<const InlineRational*, N>& in, std::array<doubl
 /// Sign of a*b - c*d (sign_ab_cd) or a*b + c*d (sum), exactly, or 2.
 int sign_two_products(double a, double b, double c, double d, bool sum, PredicateStats& st) {
   const double l = a * b, r = sum ? -(c * d) : c * d;
-  const double det = l - r;
-  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
+  if (const int s = filtered_sign(l, r); s != 2) return s;
   if (!expansion_safe({a, b, c, d})) return 2;
   ++st.exact_fallbacks;
   Expansion e;
@@ -133,12 +140,7 @@ int sign_two_products(double a, double b, double c, double d, bool sum, Predicat
 /// one factor of each product is a rounded difference, the other exact).
 int sign_cross_diff_doubles(double ax, double ay, double bx, double by, double vx, double vy, PredicateStats& st) {
   const double l = (ax - bx) * vy, r = (ay - by) * vx;
-  const double det = l - r;
-  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
+  if (const int s = filtered_sign(l, r); s != 2) return s;
   if (!expansion_safe({ax, ay, bx, by, vx, vy})) return 2;
   ++st.exact_fallbacks;
   Expansion e;
@@ -152,12 +154,7 @@ int sign_cross_diff_doubles(double ax, double ay, double bx, double by, double v
 /// Sign of (q - p) x (r - p) for doubles, exactly, or 2 (Shewchuk's orient2d bound).
 int sign_orientation_doubles(double px, double py, double qx, double qy, double rx, double ry, PredicateStats& st) {
   const double l = (qx - px) * (ry - py), r = (qy - py) * (rx - px);
-  const double det = l - r;
-  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
+  if (const int s = filtered_sign(l, r); s != 2) return s;
   if (!expansion_safe({px, py, qx, qy, rx, ry})) return 2;
   ++st.exact_fallbacks;
   Expansion e;  // qx ry - qx py - px ry - qy rx + qy px + py rx
@@ -235,12 +232,7 @@ int FloatBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
   ++st.invocations;
   const double a = u.x * v.y, b = u.y * v.x;
-  const double det = a - b;
-  const double bound = kTwoProductBound * (std::fabs(a) + std::fabs(b));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
+  if (const int s = filtered_sign(a, b); s != 2) return s;
   ++st.exact_fallbacks;
   if (expansion_safe({u.x, u.y, v.x, v.y})) {
     Expansion e;
@@ -255,12 +247,7 @@ int FloatBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
   ++st.invocations;
   const double a = u.x * v.x, b = u.y * v.y;
-  const double dot = a + b;
-  const double bound = kTwoProductBound * (std::fabs(a) + std::fabs(b));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (dot > bound) return 1;
-    if (-dot > bound) return -1;
-  }
+  if (const int s = filtered_sign(a, -b); s != 2) return s;  // a + b
   ++st.exact_fallbacks;
   if (expansion_safe({u.x, u.y, v.x, v.y})) {
     Expansion e;
@@ -275,12 +262,7 @@ int FloatBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<F
   auto& st = predicate_stats();
   ++st.invocations;
   const double left = (q.x - p.x) * (r.y - p.y), right = (q.y - p.y) * (r.x - p.x);
-  const double det = left - right;
-  const double bound = kTwoProductBound * (std::fabs(left) + std::fabs(right));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
+  if (const int s = filtered_sign(left, right); s != 2) return s;
   ++st.exact_fallbacks;
   if (expansion_safe({p.x, p.y, q.x, q.y, r.x, r.y})) {
     // (q - p) x (r - p) = qx ry - qx py - px ry - qy rx + qy px + py rx (the px py terms cancel).
