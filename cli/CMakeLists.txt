@@ -10,4 +10,5 @@ target_link_libraries(bguard PRIVATE bguard_core bguard_backends bguard_verify b
 find_library(BGUARD_JEMALLOC NAMES jemalloc)
 if(BGUARD_JEMALLOC)
   target_link_libraries(bguard PRIVATE ${BGUARD_JEMALLOC})
+  target_sources(bguard PRIVATE allocator_config.cpp)  # jemalloc options (transparent huge pages)
 endif()
