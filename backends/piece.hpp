@@ -221,6 +221,12 @@ void set_envelope(Piece<B>& p) {
 /// on p_n + b s^-, so (o - x) x s^+ = (o - p_0) x s^+ and (o - x) x s^- =
 /// (o - p_n) x s^-), and computed exactly (into g.x) only where needed: an
 /// ill-conditioned intersection, or short input (below).
+/// The exact guard base x into g, computed once (`known`: whether g.x holds it).
+inline void ensure_guard_base(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>& c, bool& known) {
+  if (!known) g.x = guard_base<ExactBackend>(c, g.axis);
+  known = true;
+}
+
 inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>& c, const ExactBackend::FT& mu,
                         const ExactBackend::FT& w_hat, bool& x_exact) {
   using Q = ExactBackend::FT;
@@ -231,10 +237,7 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>
   const double h = to_double(mu) * (w * w / to_double(w_hat));
   const double spx = to_double(g.axis.s_plus.x), spy = to_double(g.axis.s_plus.y),
                smx = to_double(g.axis.s_minus.x), smy = to_double(g.axis.s_minus.y);
-  auto exact_x = [&] {
-    if (!x_exact) g.x = guard_base<ExactBackend>(c, g.axis);
-    x_exact = true;
-  };
+  auto exact_x = [&] { ensure_guard_base(g, c, x_exact); };
   double xx = 0, xy = 0;
   if (!x_exact) {
     const double den = spx * smy - spy * smx;
@@ -256,9 +259,9 @@ inline bool short_guard(SideGuard<ExactBackend>& g, const Poly<ExactBackend::FT>
                              dist(p0x, p0y, ox - p0x, oy - p0y), dist(pnx, pny, ox - pnx, oy - pny)});
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(sx) || !std::isfinite(sy)) return false;
-  const double gx = std::ldexp(std::nearbyint(std::ldexp(sx, *k)), -*k), gy = std::ldexp(std::nearbyint(std::ldexp(sy, *k)), -*k);
-  if (!std::isfinite(gx) || !std::isfinite(gy)) return false;
-  Vec2<Q> o{Q(gx), Q(gy)};  // grid_point(), exactly, without GMP
+  auto grid = grid_point_inline(sx, sy, *k);
+  if (!grid) return false;
+  Vec2<Q> o = std::move(*grid);
   // Strictly in W: cross(s^+, o - x) > 0 and cross(s^-, o - x) > 0 (see above).
   if (ExactBackend::sign_cross_diff(o, c.front(), g.axis.s_plus) >= 0 ||
       ExactBackend::sign_cross_diff(o, c.back(), g.axis.s_minus) >= 0)
@@ -324,9 +327,8 @@ bool make_guarded(Piece<B>& p, const typename B::FT& mu, std::string* why = null
     // properties hold for them exactly; else the formula's guards.
     bool x_left = false, x_right = false;
     auto exact_x = [&](int side) {
-      bool& known = side == 0 ? x_left : x_right;
-      if (!known) (side == 0 ? p.left : p.right).x = guard_base<B>(side == 0 ? p.c : rc, (side == 0 ? p.left : p.right).axis);
-      known = true;
+      if (side == 0) detail::ensure_guard_base(p.left, p.c, x_left);
+      else detail::ensure_guard_base(p.right, rc, x_right);
     };
     const bool short_left = detail::short_guard(p.left, p.c, mu, p.w_hat, x_left);
     const bool short_right = detail::short_guard(p.right, rc, mu, p.w_hat, x_right);

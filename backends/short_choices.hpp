@@ -60,12 +60,22 @@ inline std::optional<int> grid_for(double radius) {
   return 1 - e;            // 2^-(1-e) = 2^(e-1) <= radius
 }
 
+/// v rounded to the nearest multiple of 2^-k: exact in doubles (rounding a
+/// double to a coarser dyadic grid); not finite when 2^k v overflows.
+inline double round_to_grid(double v, int k) { return std::ldexp(std::nearbyint(std::ldexp(v, k)), -k); }
+
 /// The point (x, y) (doubles) rounded to the dyadic grid of spacing 2^-k,
-/// exactly as rationals (rounding a double to a coarser dyadic grid is
-/// exact in doubles).
+/// exactly as rationals.
 inline Vec2<Rational> grid_point(double x, double y, int k) {
-  return {rational_from_double(std::ldexp(std::nearbyint(std::ldexp(x, k)), -k)),
-          rational_from_double(std::ldexp(std::nearbyint(std::ldexp(y, k)), -k))};
+  return {rational_from_double(round_to_grid(x, k)), rational_from_double(round_to_grid(y, k))};
+}
+
+/// The same in the exact backend's numbers, without GMP; nullopt when a
+/// rounded coordinate is not finite.
+inline std::optional<Vec2<InlineRational>> grid_point_inline(double x, double y, int k) {
+  const double gx = round_to_grid(x, k), gy = round_to_grid(y, k);
+  if (!std::isfinite(gx) || !std::isfinite(gy)) return std::nullopt;
+  return Vec2<InlineRational>{InlineRational(gx), InlineRational(gy)};
 }
 
 /// p rounded to the dyadic grid of spacing 2^-k.

@@ -35,23 +35,10 @@
 #include "backends/float_backend.hpp"
 #include "backends/guard.hpp"
 #include "backends/net_sectors.hpp"
+#include "backends/short_choices.hpp"
 #include "core/mesh.hpp"
 
 namespace bguard {
-
-namespace detail {
-
-/// v rounded to the nearest multiple of 2^-k (exact: the result is a double).
-inline double round_to_grid(double v, int k) { return std::ldexp(std::nearbyint(std::ldexp(v, k)), -k); }
-
-/// The grid exponent k with 2^-k <= r (r > 0 finite).
-inline int grid_exponent(double r) {
-  int e = 0;
-  std::frexp(r, &e);  // r in [2^(e-1), 2^e)
-  return 1 - e;
-}
-
-}  // namespace detail
 
 /// Writes a certified short net for the left side of c (guard g) into `net`
 /// (bguard-mesh layout), or returns false (then `net` is unspecified and the
@@ -74,8 +61,7 @@ inline bool short_curved_element_net(const Poly<InlineRational>& c, const SideGu
   gd.axis.s_plus = approx(g.axis.s_plus);
   gd.axis.d = approx(g.axis.d);
   gd.axis.n = approx(g.axis.n);
-  gd.x = approx(g.x);
-  gd.o = approx(g.o);
+  gd.o = approx(g.o);  // (the net does not use x, which the exact guard may not have computed)
   const std::size_t m = triangle_point_count(n);
   std::vector<D> dn(m);
   if (!curved_element_net<FloatBackend>(cd, gd, dn.data())) return false;
@@ -115,7 +101,8 @@ inline bool short_curved_element_net(const Poly<InlineRational>& c, const SideGu
     // The grid: 2^-4 of the shortest control vector, 2^-8 finer per retry
     // (the coarsest grid that keeps the premise gives the shortest numbers).
     const double radius = std::ldexp(shortest, -6 - 8 * attempt);
-    const int k = detail::grid_exponent(radius);
+    const auto k = short_choice::grid_for(radius);
+    if (!k) return false;
     // 2. Exact first row and tip.
     for (int i = 0; i <= n; ++i) net[bernstein_index(n, n - i, i)] = c[std::size_t(i)];
     net[bernstein_index(n, 0, 0)] = o;
@@ -125,8 +112,9 @@ inline bool short_curved_element_net(const Poly<InlineRational>& c, const SideGu
       for (int t = 1; t < n; ++t) {
         const double gap = std::min(lam[std::size_t(t)] - lam[std::size_t(t) - 1], lam[std::size_t(t) + 1] - lam[std::size_t(t)]);
         const double w = std::min(gap / 4, radius / len);
-        if (!(w > 0) || !std::isfinite(w)) return false;
-        const double l = detail::round_to_grid(lam[std::size_t(t)], detail::grid_exponent(w));
+        const auto kw = short_choice::grid_for(w);
+        if (!kw) return false;
+        const double l = short_choice::round_to_grid(lam[std::size_t(t)], *kw);
         if (!std::isfinite(l)) return false;
         net[side_a ? bernstein_index(n, n - t, 0) : bernstein_index(n, 0, n - t)] = from + Q(l) * e;
       }
@@ -137,9 +125,9 @@ inline bool short_curved_element_net(const Poly<InlineRational>& c, const SideGu
     for (int a = 1; a < n; ++a)
       for (int b = 1; a + b < n; ++b) {
         const D& p = dn[bernstein_index(n, a, b)];
-        const double x = detail::round_to_grid(p.x, k), y = detail::round_to_grid(p.y, k);
-        if (!std::isfinite(x) || !std::isfinite(y)) return false;
-        net[bernstein_index(n, a, b)] = V(Q(x), Q(y));
+        auto q = short_choice::grid_point_inline(p.x, p.y, *k);
+        if (!q) return false;
+        net[bernstein_index(n, a, b)] = std::move(*q);
       }
     // 5. The certificate, exactly.
     if (satisfies_prop39<ExactBackend>(net, n)) return true;

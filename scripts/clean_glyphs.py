@@ -37,18 +37,27 @@ def glyph_count(binary, font):
     return int(m.group(1))
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def glyph_arguments(ap):
+    """The arguments every glyph script takes: the binary, the font, the output directory, the glyph range."""
     ap.add_argument("--bin", required=True)
     ap.add_argument("--font", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--first", type=int, default=0, help="only glyph indices below N (default: all)")
+
+
+def glyphs_to_run(a):
+    """How many glyphs (indices 0..n-1) the parsed arguments ask for."""
+    n = glyph_count(a.bin, a.font)
+    return min(n, a.first) if a.first else n
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    glyph_arguments(ap)
     ap.add_argument("--mesh-sample", type=int, default=0, help="mesh and verify K changed glyphs (every n-th)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    n = glyph_count(a.bin, a.font)
-    if a.first:
-        n = min(n, a.first)
+    n = glyphs_to_run(a)
     s = {"font": a.font, "glyphs": n, "empty": 0, "import_failed": 0, "passed_before": 0, "failed_before": 0,
          "violations_before": Counter(), "clean_exit": Counter(), "passed_after": 0, "changed": 0,
          "changes": Counter(), "rejected_glyphs": [], "unchanged_roundtrip": 0, "import_s": 0.0, "clean_s": 0.0}

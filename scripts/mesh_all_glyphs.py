@@ -28,7 +28,7 @@ import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 
-from clean_glyphs import glyph_count  # the font's glyph count, read from bguard import font (scripts/)
+from clean_glyphs import glyph_arguments, glyphs_to_run  # shared with scripts/clean_glyphs.py
 
 
 def run(cmd, timeout=600):
@@ -67,18 +67,13 @@ def prepare(binary, font, out, g, timeout):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--bin", required=True)
-    ap.add_argument("--font", required=True)
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--first", type=int, default=0, help="only glyph indices below N (default: all)")
+    glyph_arguments(ap)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--timeout", type=int, default=300, help="seconds per import, clean and bench run")
     a = ap.parse_args()
     for d in ("raw", "clean"):
         os.makedirs(os.path.join(a.out, d), exist_ok=True)
-    n = glyph_count(a.bin, a.font)
-    if a.first:
-        n = min(n, a.first)
+    n = glyphs_to_run(a)
     t0 = time.monotonic()
     with ThreadPoolExecutor(max_workers=a.jobs) as ex:
         rows = list(ex.map(lambda g: prepare(a.bin, a.font, a.out, g, a.timeout), range(n)))
