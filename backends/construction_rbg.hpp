@@ -522,7 +522,9 @@ inline std::optional<Vec2<ExactQ>> short_tip(const std::vector<HalfPlane<ExactQ>
   for (const auto& h : hs) r = std::min(r, dist(to_double(h.a.x), to_double(h.a.y), to_double(h.u.x), to_double(h.u.y)));
   const auto k = grid_for(r / 2);
   if (!k || !std::isfinite(tx) || !std::isfinite(ty)) return std::nullopt;
-  Vec2<ExactQ> t = convert<ExactQ>(grid_point(tx, ty, *k));
+  auto grid = grid_point_inline(tx, ty, *k);
+  if (!grid) return std::nullopt;
+  Vec2<ExactQ> t = std::move(*grid);
   if (bits(t) >= bits(formula)) return std::nullopt;
   for (const auto& h : hs)  // strictly inside R: cross(u, t - a) > 0
     if (ExactBackend::sign_cross_diff(t, h.a, h.u) >= 0) return std::nullopt;
