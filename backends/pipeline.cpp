@@ -77,19 +77,36 @@ class Mesher {
                                           {"step5", Step::straight_elements, &Mesher::step5}};
     try {
       bool ok = true;
-      for (const StageFn& st : kStages) {
+      auto run_stage = [&](const StageFn& st) {
         current_ = st.step;
         stage_ = &res_.stats.stage(st.key);
         const PredicateStats before = predicate_stats();
         const FallbackStats fb_before = fallback_stats();
         const auto t0 = Clock::now();
         ok = (this->*st.fn)();
-        stage_->ms = ms_since(t0);
-        stage_->predicates.invocations = predicate_stats().invocations - before.invocations;
-        stage_->predicates.exact_fallbacks = predicate_stats().exact_fallbacks - before.exact_fallbacks;
+        stage_->ms += ms_since(t0);  // a retried stage (below) counts both runs' time
+        stage_->predicates.invocations += predicate_stats().invocations - before.invocations;
+        stage_->predicates.exact_fallbacks += predicate_stats().exact_fallbacks - before.exact_fallbacks;
         count_constructions(fb_before);
+      };
+      for (const StageFn& st : kStages) {
+        run_stage(st);
         if (!ok) break;
       }
+      // Float backend, step (5) failed: a straight triangle's net, even built
+      // exactly and rounded to nearest, is certified irregular (a sliver
+      // thinner than the doubles' spacing at its far end, BG Fig. 19). BG
+      // Sec. 3.4 (3) allows any triangulation of the straight region that
+      // keeps the guarding triangles, so steps (3)-(5) run again with step
+      // (3) refined (Ruppert, guard edges protected): first only around the
+      // failed triangles, then everywhere. The mesh fails only if that fails
+      // too (issue 11: fail only where no double mesh was found).
+      if constexpr (std::is_same_v<FT, double>)
+        for (int attempt = 1; !ok && attempt <= 2 && retry_with_refinement(attempt); ++attempt)
+          for (std::size_t k = 3; k < std::size(kStages); ++k) {
+            run_stage(kStages[k]);
+            if (!ok) break;
+          }
       if (ok) {
         res_.ok = true;
         assemble();
@@ -126,6 +143,44 @@ class Mesher {
         stage_->count("det_certified_nets") = now.det_certified - before.det_certified;
       }
     }
+  }
+
+  /// Prepares the step-5 retry `attempt` (1: refine around the failed
+  /// straight triangles, 2: refine everywhere): false when there is none to
+  /// make (another step failed, step (3) already refined everywhere, or no
+  /// self-check). Steps (3)-(5) start again from the pieces of step (2).
+  bool retry_with_refinement(int attempt) {
+    // A requested refinement (--step3 cdt) already ran with the user's criteria.
+    if (res_.failed_step != Step::straight_elements || !self_check_ || failed_straight_boxes_.empty() ||
+        opt_.step3.refine)
+      return false;
+    if (attempt == 1) {
+      refine_regions_ = failed_straight_boxes_;
+    } else {
+      refine_regions_.clear();
+      refine_everywhere_ = true;
+    }
+    retry_refined_ = true;
+    if (first_failure_.empty()) first_failure_ = res_.reason;
+    failed_before_retry_ += failed_straight_boxes_.size();
+    // The retried stages' counters describe the run that is kept; their
+    // times add up both (run()).
+    for (const char* k : {"step3", "step4", "step5"}) res_.stats.stage(k).counts.clear();
+    res_.stats.stage("step3").count("refinement_retries") = std::size_t(attempt);
+    res_.stats.stage("step5").count("failed_straight_before_retry") = failed_before_retry_;
+    failed_straight_boxes_.clear();
+    vertices_.clear();
+    vertex_index_.clear();
+    guards_.clear();
+    guard_edges_.clear();
+    edge_points_.clear();
+    straight_.clear();
+    curved_nets_.clear();
+    straight_nets_.clear();
+    curved_weights_.clear();
+    res_.ok = false;
+    res_.reason.clear();
+    return true;
   }
 
   // --- input: format constraints of the polynomial pipeline, Sec. 3.1 checks, domain sides
@@ -322,7 +377,7 @@ class Mesher {
       constraints.insert(constraints.end(), {{c0, c1}, {c1, c2}, {c2, c3}, {c3, c0}});
     }
     DomainTriangulation tri;
-    if (!opt_.step3.refine) {
+    if (!opt_.step3.refine && !retry_refined_) {
       tri = triangulate_domain<B>(vertices_, constraints);
     } else {
       // Delaunay refinement of the straight region (issue 12): BG Sec. 3.4
@@ -338,6 +393,7 @@ class Mesher {
       crit.guard_constraints = guard_count;  // the rectangle's sides come after the guard edges
       crit.max_points = opt_.max_pieces;
       crit.short_points = opt_.short_choices;
+      if (retry_refined_ && !refine_everywhere_) crit.regions = refine_regions_;
       const std::size_t before = vertices_.size();
       tri = refine_domain<B>(vertices_, constraints, crit);
       for (std::size_t i = before; i < vertices_.size(); ++i) vertex_index_.emplace(vertices_[i], i);
@@ -415,6 +471,21 @@ class Mesher {
     return it->second;
   }
 
+  /// The exact bounding box of a triangle's corners.
+  std::array<Vec2<Rational>, 2> box_of(const std::array<std::size_t, 3>& f) const {
+    std::array<Vec2<Rational>, 2> b;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2<Rational> p{B::to_rational(vertices_[f[k]].x), B::to_rational(vertices_[f[k]].y)};
+      if (k == 0) {
+        b = {p, p};
+        continue;
+      }
+      b[0].x = std::min(b[0].x, p.x), b[0].y = std::min(b[0].y, p.y);
+      b[1].x = std::max(b[1].x, p.x), b[1].y = std::max(b[1].y, p.y);
+    }
+    return b;
+  }
+
   /// A straight element's interior points (straight_element.hpp).
   void straight_interior(const std::array<std::size_t, 3>& f, V* net) {
     straight_element_interior<B>(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], degree_, net);
@@ -487,13 +558,25 @@ class Mesher {
         std::string why = "its net violates the Prop. 3.9 premise";
         if constexpr (std::is_same_v<FT, double>)  // the certified path (element_fallback.hpp)
           why = exact_straight_element(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], n, net);
-        if (!why.empty())
-          return fail(Step::straight_elements,
-                      "straight triangle " + std::to_string(s) + " with corners " +
-                          float_fallback::point_string(convert<double>(vertices_[f[0]])) + ", " +
-                          float_fallback::point_string(convert<double>(vertices_[f[1]])) + ", " +
-                          float_fallback::point_string(convert<double>(vertices_[f[2]])) + ": " + why);
+        if (!why.empty()) {
+          // Every failed triangle is recorded (its box is where a retry
+          // refines step 3); the first one is the message.
+          if (failed_straight_boxes_.empty())
+            fail(Step::straight_elements,
+                 "straight triangle " + std::to_string(s) + " with corners " +
+                     float_fallback::point_string(convert<double>(vertices_[f[0]])) + ", " +
+                     float_fallback::point_string(convert<double>(vertices_[f[1]])) + ", " +
+                     float_fallback::point_string(convert<double>(vertices_[f[2]])) + ": " + why);
+          failed_straight_boxes_.push_back(box_of(f));
+        }
       }
+    }
+    if (!failed_straight_boxes_.empty()) {
+      if (retry_refined_)
+        res_.reason += std::string(" (after step 3 was refined ") +
+                       (refine_everywhere_ ? "everywhere" : "around the failed triangles") +
+                       "; before that: " + first_failure_ + ")";
+      return false;
     }
     res_.stats.straight_elements = straight_.size();
     stage_->count("elements") = straight_.size();
@@ -618,6 +701,12 @@ class Mesher {
   std::array<V, 2> rect_{};
   std::vector<V> curved_nets_, straight_nets_;
   std::vector<FT> curved_weights_;
+  // The float backend's step-5 retry (retry_with_refinement).
+  std::vector<std::array<Vec2<Rational>, 2>> failed_straight_boxes_;  ///< boxes of the straight triangles that failed
+  std::vector<std::array<Vec2<Rational>, 2>> refine_regions_;  ///< where the retry's step 3 refines
+  bool retry_refined_ = false, refine_everywhere_ = false;
+  std::size_t failed_before_retry_ = 0;  ///< failed straight triangles over the attempts before the kept one
+  std::string first_failure_;  ///< the first attempt's message, kept for the final one
 };
 
 }  // namespace

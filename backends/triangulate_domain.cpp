@@ -214,8 +214,21 @@ class Refiner {
     // A triangle touching two guarding triangles is refined as well: Sec.
     // 3.4 (3) would split it at an interior point (smallest angles below any
     // criterion), its circumcentre usually separates them with good angles.
+    if (!in_regions(a, b, c)) return false;
     const int g = int(guard_.count(key(ia, ib))) + int(guard_.count(key(ib, ic))) + int(guard_.count(key(ic, ia)));
     return g >= 2 || refinement_bad_shape(a, b, c, crit_);
+  }
+
+  /// The triangle's bounding box meets a box of crit_.regions (or there are none); exact.
+  bool in_regions(const QP& a, const QP& b, const QP& c) const {
+    if (crit_.regions.empty()) return true;
+    const Rational& x0 = std::min({a.x, b.x, c.x});
+    const Rational& x1 = std::max({a.x, b.x, c.x});
+    const Rational& y0 = std::min({a.y, b.y, c.y});
+    const Rational& y1 = std::max({a.y, b.y, c.y});
+    for (const auto& r : crit_.regions)
+      if (!(x1 < r[0].x || r[1].x < x0 || y1 < r[0].y || r[1].y < y0)) return true;
+    return false;
   }
 
  private:

@@ -33,6 +33,12 @@ struct Step3Refinement {
   std::size_t guard_constraints = 0;  ///< the first constraints are guard edges, never split; the rest (the rectangle) may be
   std::size_t max_points = 4'000'000;  ///< refinement fails when it would insert more points
   bool short_points = true;  ///< exact backend: a short dyadic point near each circumcentre (issue 10), else the circumcentre
+  /// Where the criteria apply: a triangle is bad only if its bounding box
+  /// meets one of these closed boxes (lower-left, upper-right corners);
+  /// empty: everywhere. The float backend's step-5 retry (issue 11) refines
+  /// only around the straight triangles whose rounded nets failed, so the
+  /// rest of the mesh stays the plain triangulation.
+  std::vector<std::array<Vec2<Rational>, 2>> regions;
 };
 
 /// What the refinement did (step 3's counters).

@@ -120,8 +120,9 @@ TYPED_TEST(ConstructionTest, PolynomialFixturesAreCertified) {
     EXPECT_EQ(rep.certified(), want) << rep.summary();
     EXPECT_TRUE(rep.check("regularity")->passed() && rep.check("continuity")->passed()) << rep.summary();
   }
-  // Every fixture bg meshes on this backend (9 exact, 6 float), for both constructions.
-  EXPECT_EQ(checked, (std::is_same_v<B, ExactBackend> ? 9u : 6u));
+  // Every fixture bg meshes on this backend (9 exact, 7 float: corner1e30
+  // since the float step-5 retry, issue 11), for every construction.
+  EXPECT_EQ(checked, (std::is_same_v<B, ExactBackend> ? 9u : 7u));
 }
 
 TYPED_TEST(ConstructionTest, HoleNearARationalArcIsNestedByTheArcItself) {

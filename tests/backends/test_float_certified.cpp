@@ -168,22 +168,42 @@ TYPED_TEST(FloatCertifiedTest, SmoothHighDegreeCurveMeshes) {
   }
 }
 
-TYPED_TEST(FloatCertifiedTest, Fig19CornerIsMeshedOrFailsWithWhatWasMeasured) {
+// BG Fig. 19's 1e-30 degree corner on every construction and backend. On
+// float the plain step (3) leaves straight triangles from the corner to the
+// rectangle that are thinner than an ulp at their far end: step (5) builds
+// each exactly from its doubles, rounds, and certifies it irregular. Steps
+// (3)-(5) then run again with step (3) refined around those triangles
+// (issue 11); the curved elements are the exact backend's.
+TYPED_TEST(FloatCertifiedTest, Fig19CornerIsMeshedAndCertified) {
   using B = typename TypeParam::Backend;
   const auto inst = gen::named_instances("bg-fig19").front();
   const auto r = run<TypeParam>(inst.set);
-  if (std::is_same_v<B, ExactBackend> || r.ok) {
-    ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
-    EXPECT_TRUE(certify(r, inst.set).certified());
-    return;
+  ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
+  EXPECT_EQ(r.stats.curved_elements, 408u);  // 2 x 204 guarded pieces (expected.json)
+  EXPECT_TRUE(certify(r, inst.set).certified());
+  if constexpr (std::is_same_v<B, FloatBackend>) {
+    EXPECT_EQ(r.stats.count("step3", "refinement_retries"), 1u);  // the refinement around the failed triangles sufficed
+    EXPECT_GT(r.stats.count("step5", "failed_straight_before_retry"), 0u);
+    EXPECT_GT(r.stats.count("step3", "steiner_points"), 0u);
+  } else {
+    EXPECT_EQ(r.stats.count("step3", "refinement_retries"), 0u);  // exact: never retried
   }
-  // Not done (issue 11): a straight triangle from the 1e-30 corner to the
-  // bounding rectangle is thinner than an ulp at its far end; its edges'
-  // third points round onto each other. The message says so, measured.
-  EXPECT_EQ(r.failed_step, Step::straight_elements);
-  EXPECT_NE(r.reason.find("constructed exactly from its doubles and rounded to nearest"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("certified irregular"), std::string::npos) << r.reason;
-  EXPECT_EQ(r.reason.find("numerical degeneracy"), std::string::npos) << r.reason;
+}
+
+// The step-5 retry runs only after a step-5 failure: not on an input whose
+// plain run succeeds (its counters stay 0), and not after a requested
+// refinement (--step3 cdt), which already ran with the user's criteria.
+TEST(FloatStep5Retry, OnlyAfterAFailureAndNotAfterARequestedRefinement) {
+  const auto inst = gen::named_instances("bg-fig3").front();
+  PipelineOptions opt;
+  const auto r = run_pipeline<FloatBackend>(inst.set, opt);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.count("step3", "refinement_retries"), 0u);
+  EXPECT_EQ(r.stats.count("step5", "failed_straight_before_retry"), 0u);
+  opt.step3 = *parse_step3("cdt");
+  const auto c = run_pipeline<FloatBackend>(gen::named_instances("bg-fig19").front().set, opt);
+  ASSERT_TRUE(c.ok) << c.reason;
+  EXPECT_EQ(c.stats.count("step3", "refinement_retries"), 0u);
 }
 
 // Translation and scaling invariance of the outcome: the same input moved

@@ -243,18 +243,26 @@ TYPED_TEST(Step3RefinementTest, FixturesAreCertifiedAndStraightAnglesMeetTheCrit
 // BG Sec. 5, Fig. 19: two curves meeting at 1e-30 degrees (`bguard gen
 // bg-fig19`, the fixture corner1e30.json, which the typed test above runs on
 // every variant). With the plain triangulation a straight triangle runs from
-// the corner to the rectangle and is thinner than an ulp at its far end, so
-// the float backend fails in step (5); refined, it is meshed and certified.
-TEST(Step3Fig19, FloatFailsPlainAndIsCertifiedRefined) {
+// the corner to the rectangle and is thinner than an ulp at its far end; the
+// float backend then retries steps (3)-(5) with step (3) refined only around
+// the failed triangles (issue 11). Refined everywhere (--step3 cdt) it is
+// meshed as well, with more straight triangles: the retry's refinement is
+// local, and triangles outside its regions keep the plain triangulation's
+// angles.
+TEST(Step3Fig19, FloatRetryRefinesLocallyAndIsCertified) {
   const auto inst = gen::named_instances("bg-fig19").front();
   PipelineOptions opt;
   const auto plain = run_pipeline<FloatBackend>(inst.set, opt);
-  EXPECT_FALSE(plain.ok);
-  EXPECT_EQ(plain.failed_step, Step::straight_elements) << plain.reason;
+  ASSERT_TRUE(plain.ok) << step_name(plain.failed_step) << ": " << plain.reason;
+  EXPECT_EQ(plain.stats.count("step3", "refinement_retries"), 1u);
+  EXPECT_GT(plain.stats.count("step3", "steiner_points"), 0u);
+  EXPECT_TRUE(certify(plain, inst.set).certified());
   opt.step3 = *parse_step3("cdt");
   const auto r = run_pipeline<FloatBackend>(inst.set, opt);
   ASSERT_TRUE(r.ok) << step_name(r.failed_step) << ": " << r.reason;
   EXPECT_EQ(r.stats.curved_elements, 408u);  // 2 x 204 guarded pieces, as the exact backend's (expected.json)
+  EXPECT_EQ(plain.stats.curved_elements, 408u);
+  EXPECT_LT(plain.stats.straight_elements, r.stats.straight_elements);
   EXPECT_GT(r.stats.count("step3", "steiner_points"), 0u);
   EXPECT_EQ(r.stats.count("step3", "refused_rounding"), 0u);
   const auto rep = certify(r, inst.set);
