@@ -11,6 +11,7 @@
 #include "backends/construction_rbg.hpp"
 #include "backends/domain_sides.hpp"
 #include "backends/element_fallback.hpp"
+#include "backends/flip_double_guard_triangles.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/resolve_envelope_conflicts.hpp"
 #include "backends/short_choices.hpp"
@@ -406,8 +407,14 @@ class Mesher {
       stage_->count("bad_triangles_left") = rc.bad_left;
     }
     if (!tri.error.empty()) return fail(Step::triangulate, tri.error);
-    // Split triangles edge-adjacent to two (or three) guarding triangles at
-    // their centroid, so every straight triangle touches at most one (Sec. 3.4 (3)).
+    // A triangle edge-adjacent to two guarding triangles is fixed by a flip
+    // where its neighbour allows (flip_double_guard_triangles.hpp: two
+    // elements fewer than a split). Not after a refinement, whose
+    // triangles keep their angle criterion.
+    if (!opt_.step3.refine && !retry_refined_)
+      stage_->count("flipped_triangles") = flip_double_guard_triangles<B>(tri.faces, vertices_, guard_edges_);
+    // Split the remaining triangles edge-adjacent to two (or three) guarding
+    // triangles at their centroid, so every straight triangle touches at most one (Sec. 3.4 (3)).
     for (const auto& f : tri.faces) {
       int g = 0;
       for (int e = 0; e < 3; ++e) g += guard_edges_.count(key(f[e], f[(e + 1) % 3])) ? 1 : 0;

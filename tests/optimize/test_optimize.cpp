@@ -199,18 +199,19 @@ TYPED_TEST(OptimizeTyped, QualityFiguresOnFixture) {
   const auto& a = r.stats.after;
   std::printf("[ figures  ] %s: min SJ %.9g -> %.9g, E_conf mean %.9g -> %.9g, max %.9g -> %.9g\n",
               TypeParam::name, b.sj_min, a.sj_min, b.econf_mean, a.econf_mean, b.econf_max, a.econf_max);
-  EXPECT_EQ(a.elements, 116u);
+  EXPECT_EQ(a.elements, 110u);
   // Pinned (this build's Ceres, single-threaded, CGNR steps; exact: short
-  // free choices, backends/short_choices.hpp, with the short axis and net);
-  // relative 1e-6.
+  // free choices, backends/short_choices.hpp, with the short axis and net;
+  // step 3 flips instead of splits where the shape allows,
+  // flip_double_guard_triangles.hpp); relative 1e-6.
   const bool exact = !is_float<TypeParam>();
   auto near = [](double got, double want) { EXPECT_NEAR(got, want, 1e-6 * std::fabs(want)); };
   near(b.sj_min, exact ? 2.78161823e-05 : 2.68319735e-05);
-  near(a.sj_min, exact ? 0.013914229 : 0.0138316772);
-  near(b.econf_mean, exact ? 106.3422 : 110.429825);
-  near(a.econf_mean, exact ? 5.54684666 : 5.40474775);
+  near(a.sj_min, exact ? 0.0114260546 : 0.0116947094);
+  near(b.econf_mean, exact ? 107.300916 : 110.293557);
+  near(a.econf_mean, exact ? 5.58978351 : 5.49340237);
   near(b.econf_max, exact ? 3016.24363 : 2606.43635);
-  near(a.econf_max, exact ? 28.9689725 : 28.3189482);
+  near(a.econf_max, exact ? 27.3949046 : 27.3058914);
 }
 
 /// A free interior vertex of triangle t's corner k, if any.
