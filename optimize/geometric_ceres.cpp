@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 
+#include "optimize/compressed_cost.hpp"
 #include "optimize/element_energy.hpp"
 #include "optimize/enclosure_net.hpp"
 #include "optimize/quadrature.hpp"
@@ -144,7 +145,12 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
       ptrs.push_back(model.blocks()[std::size_t(b)].value.data());
     }
     cost->SetNumResiduals(int(ElementEnergy::residual_count(B)));
-    problem.AddResidualBlock(cost, nullptr, ptrs);
+    // Compressed to m + 1 rows (optimize/compressed_cost.hpp: the same cost,
+    // gradient and Gauss-Newton matrix, so the same LM steps up to rounding).
+    if (CompressedElementCost::worth_it(*cost))
+      problem.AddResidualBlock(new CompressedElementCost(cost), nullptr, ptrs);
+    else
+      problem.AddResidualBlock(cost, nullptr, ptrs);
     ++residual_blocks;
   }
   if (residual_blocks == 0 || model.blocks().empty()) {

@@ -1,5 +1,6 @@
+find_package(Ceres REQUIRED)
 add_executable(test_optimize test_optimize.cpp)
-target_link_libraries(test_optimize PRIVATE bguard_optimize bguard_backends bguard_verify bguard_datasets
+target_link_libraries(test_optimize PRIVATE bguard_optimize bguard_backends bguard_verify bguard_datasets Ceres::ceres
   GTest::gtest_main)
 target_compile_definitions(test_optimize PRIVATE BGUARD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_optimize DISCOVERY_TIMEOUT 60)

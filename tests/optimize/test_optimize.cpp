@@ -11,6 +11,7 @@
 #include "core/curve_io.hpp"
 #include "datasets_gen/datasets.hpp"
 #include "optimize/certify.hpp"
+#include "optimize/compressed_cost.hpp"
 #include "optimize/element_energy.hpp"
 #include "optimize/optimize.hpp"
 #include "optimize/quadrature.hpp"
@@ -368,6 +369,92 @@ TEST(OptimizeEnergy, EquilateralIsTwoAndPiecesMatchExact) {
     EXPECT_EQ(e.w.front(), 1);
     EXPECT_EQ(e.w.back(), 1);
   }
+}
+
+// The compressed residual block (optimize/compressed_cost.hpp) has the
+// uncompressed block's cost, gradient A^T r and Gauss-Newton matrix A^T A
+// (so Levenberg-Marquardt's steps), to rounding (relative 1e-12 of the
+// entries' scale), with every variable free and with one block held
+// constant (Ceres passes no Jacobian for it); the last row's derivative is
+// 0 (exactly); a residual-only evaluation has the same cost. Every element of a C fixture whose block is compressed.
+TYPED_TEST(OptimizeTyped, CompressedElementCostKeepsCostGradientAndGaussNewtonMatrix) {
+  const CurveSet set = generated("C", 10);
+  const Mesh<Rational> in = mesh_of<TypeParam>(set);
+  const opt::MeshModel model(in, set, {false, is_float<TypeParam>()});
+  const opt::BasisTable B = opt::basis_table(model.degree(), opt::energy_rule(model.degree(), 0.1));
+  const auto values = model.current();
+  std::size_t checked = 0;
+  for (std::size_t t = 0; t < model.triangles(); ++t) {
+    auto* E = new opt::ElementEnergy(model, B, t);
+    if (E->blocks.empty()) {
+      delete E;
+      continue;
+    }
+    E->certify = false;
+    auto* inner = new opt::ElementAutoDiffCost(E);
+    std::vector<const double*> params;
+    std::vector<int> sizes;
+    for (const int b : E->blocks) {
+      sizes.push_back(int(model.blocks()[std::size_t(b)].value.size()));
+      inner->AddParameterBlock(sizes.back());
+      params.push_back(values[std::size_t(b)]);
+    }
+    const int rows = int(opt::ElementEnergy::residual_count(B));
+    inner->SetNumResiduals(rows);
+    if (!opt::CompressedElementCost::worth_it(*inner)) {
+      delete inner;
+      continue;
+    }
+    const opt::CompressedElementCost comp(inner);
+    const int out = comp.num_residuals();
+    for (const int held : {-1, 0}) {  // -1: every block variable; 0: the first held constant
+      // Dense Jacobians (rows x total columns) of both, constant columns 0.
+      int m = 0;
+      for (const int s : sizes) m += s;
+      auto eval = [&](const ceres::CostFunction& f, int nr, std::vector<double>& r, std::vector<double>& J) {
+        r.assign(std::size_t(nr), 0.0);
+        std::vector<std::vector<double>> jb(sizes.size());
+        std::vector<double*> jp(sizes.size(), nullptr);
+        for (std::size_t b = 0; b < sizes.size(); ++b)
+          if (int(b) != held) jb[b].assign(std::size_t(nr * sizes[b]), 0.0), jp[b] = jb[b].data();
+        EXPECT_TRUE(f.Evaluate(params.data(), r.data(), jp.data()));
+        J.assign(std::size_t(nr * m), 0.0);
+        for (std::size_t b = 0, c0 = 0; b < sizes.size(); c0 += std::size_t(sizes[b]), ++b)
+          if (jp[b])
+            for (int i = 0; i < nr; ++i)
+              for (int k = 0; k < sizes[b]; ++k) J[std::size_t(i * m) + c0 + std::size_t(k)] = jb[b][std::size_t(i * sizes[b] + k)];
+      };
+      std::vector<double> r0, J0, r1, J1;
+      eval(*inner, rows, r0, J0);
+      eval(comp, out, r1, J1);
+      double cost0 = 0, cost1 = 0, jscale = 0;
+      for (const double v : r0) cost0 += v * v;
+      for (const double v : r1) cost1 += v * v;
+      for (const double v : J0) jscale = std::max(jscale, std::fabs(v));
+      EXPECT_NEAR(cost1, cost0, 1e-12 * cost0) << t;
+      for (int a = 0; a < m; ++a) {
+        double g0 = 0, g1 = 0;
+        for (int i = 0; i < rows; ++i) g0 += J0[std::size_t(i * m + a)] * r0[std::size_t(i)];
+        for (int i = 0; i < out; ++i) g1 += J1[std::size_t(i * m + a)] * r1[std::size_t(i)];
+        EXPECT_NEAR(g1, g0, 1e-12 * jscale * std::sqrt(cost0) * rows) << t << " " << a;
+        for (int c = 0; c < m; ++c) {
+          double h0 = 0, h1 = 0;
+          for (int i = 0; i < rows; ++i) h0 += J0[std::size_t(i * m + a)] * J0[std::size_t(i * m + c)];
+          for (int i = 0; i < out; ++i) h1 += J1[std::size_t(i * m + a)] * J1[std::size_t(i * m + c)];
+          EXPECT_NEAR(h1, h0, 1e-12 * jscale * jscale * rows) << t << " " << a << " " << c;
+        }
+      }
+      for (int c = 0; c < m; ++c) EXPECT_EQ(J1[std::size_t((out - 1) * m + c)], 0.0);
+      // Residual-only: the same cost.
+      std::vector<double> r2(static_cast<std::size_t>(out));
+      ASSERT_TRUE(comp.Evaluate(params.data(), r2.data(), nullptr));
+      double cost2 = 0;
+      for (const double v : r2) cost2 += v * v;
+      EXPECT_NEAR(cost2, cost0, 1e-12 * cost0) << t;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 0u);
 }
 
 }  // namespace
