@@ -148,7 +148,7 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
     // Compressed to m + 1 rows (optimize/compressed_cost.hpp: the same cost,
     // gradient and Gauss-Newton matrix, so the same LM steps up to rounding).
     if (CompressedElementCost::worth_it(*cost))
-      problem.AddResidualBlock(new CompressedElementCost(cost), nullptr, ptrs);
+      problem.AddResidualBlock(new CompressedElementCost(cost, E), nullptr, ptrs);
     else
       problem.AddResidualBlock(cost, nullptr, ptrs);
     ++residual_blocks;

@@ -371,8 +371,10 @@ TEST(OptimizeEnergy, EquilateralIsTwoAndPiecesMatchExact) {
   }
 }
 
-// The compressed residual block (optimize/compressed_cost.hpp) has the
-// uncompressed block's cost, gradient A^T r and Gauss-Newton matrix A^T A
+// The compressed residual block (optimize/compressed_cost.hpp), with the
+// automatic Jacobian and with the closed-form one (polynomial meshes), has
+// the uncompressed automatic block's cost, gradient A^T r and Gauss-Newton
+// matrix A^T A
 // (so Levenberg-Marquardt's steps), to rounding (relative 1e-12 of the
 // entries' scale), with every variable free and with one block held
 // constant (Ceres passes no Jacobian for it); the last row's derivative is
@@ -384,7 +386,8 @@ TYPED_TEST(OptimizeTyped, CompressedElementCostKeepsCostGradientAndGaussNewtonMa
   const opt::BasisTable B = opt::basis_table(model.degree(), opt::energy_rule(model.degree(), 0.1));
   const auto values = model.current();
   std::size_t checked = 0;
-  for (std::size_t t = 0; t < model.triangles(); ++t) {
+  for (std::size_t t = 0; t < model.triangles(); ++t)
+   for (const bool analytic : {false, true}) {
     auto* E = new opt::ElementEnergy(model, B, t);
     if (E->blocks.empty()) {
       delete E;
@@ -405,7 +408,7 @@ TYPED_TEST(OptimizeTyped, CompressedElementCostKeepsCostGradientAndGaussNewtonMa
       delete inner;
       continue;
     }
-    const opt::CompressedElementCost comp(inner);
+    const opt::CompressedElementCost comp(inner, E, analytic);
     const int out = comp.num_residuals();
     for (const int held : {-1, 0}) {  // -1: every block variable; 0: the first held constant
       // Dense Jacobians (rows x total columns) of both, constant columns 0.
