@@ -50,6 +50,7 @@
 #include "backends/float_fallback.hpp"
 #include "backends/net_sectors.hpp"
 #include "backends/rbg_appendix_placement.hpp"
+#include "backends/rbg_interval_numbers.hpp"
 #include "backends/short_choices.hpp"
 
 namespace bguard {
@@ -477,6 +478,24 @@ template <Backend B>
 std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<typename B::FT>>& hs,
                                                 const Poly<typename B::FT>& c, const Vec2<typename B::FT>& d,
                                                 const Vec2<typename B::FT>& up) {
+  if constexpr (!std::is_same_v<B, ExactBackend>) {
+    // First in plain intervals: LazyNumbers' decisions and approximations
+    // whenever these intervals decide everything (rbg_interval_numbers.hpp).
+    using I = IntervalNumbers;
+    try {
+      std::vector<HalfPlane<I::FT>> e;
+      e.reserve(hs.size());
+      for (const auto& h : hs) e.push_back({I::of(h.u), I::of(h.a)});
+      Poly<I::FT> ce;
+      ce.reserve(c.size());
+      for (const auto& v : c) ce.push_back(I::of(v));
+      const auto x = tip_base<I>(e, ce, I::of(d), I::of(up));
+      if (!x) return std::nullopt;
+      return Vec2<typename B::FT>{typename B::FT(I::approx(x->x)), typename B::FT(I::approx(x->y))};
+    } catch (const IntervalNumbers::Undecided&) {
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+  }
   using L = LazyNumbers;
   std::vector<HalfPlane<L::FT>> e;
   e.reserve(hs.size());

@@ -74,6 +74,7 @@
 
 #include "backends/backend_concept.hpp"
 #include "backends/exact_backend.hpp"
+#include "backends/rbg_interval_numbers.hpp"
 #include "backends/lazy_numbers.hpp"
 #include "core/bezier.hpp"
 #include "core/vec2.hpp"
@@ -535,6 +536,24 @@ template <Backend B, class Frame>
 std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility,
                                                     const typename B::FT* delta_per_w = nullptr) {
   using V = Vec2<typename B::FT>;
+  if constexpr (!std::is_same_v<B, ExactBackend>) {
+    // First in plain intervals: LazyNumbers' decisions and approximations
+    // whenever these intervals decide everything (rbg_interval_numbers.hpp).
+    using I = IntervalNumbers;
+    try {
+      const auto e = copy_frame<I::FT>(f, [](const V& v) { return I::of(v); });
+      const auto row = place_appendix<I>(e, I::of(delta), visibility, true);
+      if (!row) return std::nullopt;
+      auto back = [](const Vec2<I::FT>& v) { return V{I::approx(v.x), I::approx(v.y)}; };
+      SecondRow<B> r;
+      r.tip = back(row->tip);
+      r.d = back(row->d);
+      for (const auto& q : row->q) r.q.push_back(back(q));
+      return r;
+    } catch (const IntervalNumbers::Undecided&) {
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+  }
   using L = LazyNumbers;
   const auto e = copy_frame<L::FT>(f, [](const V& v) { return L::of(v); });
   const bool unit_d = !std::is_same_v<B, ExactBackend> || !delta_per_w;
