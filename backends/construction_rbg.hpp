@@ -97,6 +97,56 @@ Vec2<typename B::FT> o_point(const Poly<typename B::FT>& p, OPoint choice) {
   return mid;
 }
 
+/// vector_cone() over v1 followed by v2 (may be null) for exact numbers: the
+/// same steps and the same result, each sign decided on enclosures of the
+/// vectors (converted once per vector, instead of once per predicate as the
+/// exact predicates do: the cones of the side frames were 5 % of rbg/exact
+/// on rational D, callgrind), exactly where these do not decide.
+inline std::optional<std::pair<Vec2<ExactQ>, Vec2<ExactQ>>> vector_cone_exact(const Poly<ExactQ>& v1,
+                                                                               const Poly<ExactQ>* v2,
+                                                                               const std::vector<exact_iv::IvVec>& iv1,
+                                                                               const std::vector<exact_iv::IvVec>* iv2) {
+  using namespace exact_iv;
+  using V = Vec2<ExactQ>;
+  const std::size_t m1 = v1.size(), m = m1 + (v2 ? v2->size() : 0);
+  if (m == 0) return std::nullopt;
+  auto at = [&](std::size_t i) -> const V& { return i < m1 ? v1[i] : (*v2)[i - m1]; };
+  auto iv = [&](std::size_t i) -> const IvVec& { return i < m1 ? iv1[i] : (*iv2)[i - m1]; };
+  auto is_zero = [&](std::size_t i) { return sgn(at(i).x) == 0 && sgn(at(i).y) == 0; };
+  auto sign_cross_iv = [&](std::size_t i, std::size_t j) {
+    int s;
+    {
+      Protect guard;
+      s = certain_sign(cross(iv(i), iv(j)));
+    }
+    return s != 2 ? s : ExactBackend::sign_cross(at(i), at(j));
+  };
+  auto sign_dot_iv = [&](std::size_t i, std::size_t j) {
+    int s;
+    {
+      Protect guard;
+      s = certain_sign(dot(iv(i), iv(j)));
+    }
+    return s != 2 ? s : ExactBackend::sign_dot(at(i), at(j));
+  };
+  if (is_zero(0)) return std::nullopt;
+  std::size_t a = 0, b = 0;  // the cone [a, b], as vector_cone()
+  for (std::size_t k = 1; k < m; ++k) {
+    if (is_zero(k)) return std::nullopt;
+    const int ca = sign_cross_iv(a, k), cb = sign_cross_iv(k, b);
+    if ((ca == 0 && sign_dot_iv(a, k) < 0) || (cb == 0 && sign_dot_iv(k, b) < 0)) return std::nullopt;
+    if (ca >= 0 && cb >= 0) continue;
+    if (ca < 0) {
+      if (cb <= 0) return std::nullopt;
+      a = k;
+    } else {
+      if (ca <= 0) return std::nullopt;
+      b = k;
+    }
+  }
+  return std::make_pair(at(a), at(b));
+}
+
 /// The side frame of (p, w), or nullopt if the curve is not guardable (Def. 5).
 /// Without `with_axis` the axis is left unset (guardability alone).
 template <Backend B>
@@ -118,10 +168,21 @@ std::optional<SideFrame<B>> side_frame(Poly<typename B::FT> p, std::vector<typen
     f.aux.push_back(f.o + w[i] * (p[i] - f.o));
   }
   const Poly<FT> v = control_vectors(p), av = control_vectors(f.aux);
-  const auto c1 = vector_cone<B>(v.begin(), v.end());
-  const auto c2 = vector_cone<B>(av.begin(), av.end());
-  if (!c1 || !c2) return std::nullopt;
-  const auto c = vector_cone<B>(v.begin(), v.end(), av.begin(), av.end());
+  std::optional<std::pair<Vec2<FT>, Vec2<FT>>> c1, c2, c;
+  if constexpr (std::is_same_v<B, ExactBackend>) {
+    std::vector<exact_iv::IvVec> iv(v.size()), iav(av.size());
+    for (std::size_t i = 0; i < v.size(); ++i) iv[i] = exact_iv::enclose(v[i]);
+    for (std::size_t i = 0; i < av.size(); ++i) iav[i] = exact_iv::enclose(av[i]);
+    c1 = vector_cone_exact(v, nullptr, iv, nullptr);
+    c2 = c1 ? vector_cone_exact(av, nullptr, iav, nullptr) : std::nullopt;
+    if (!c1 || !c2) return std::nullopt;
+    c = vector_cone_exact(v, &av, iv, &iav);
+  } else {
+    c1 = vector_cone<B>(v.begin(), v.end());
+    c2 = vector_cone<B>(av.begin(), av.end());
+    if (!c1 || !c2) return std::nullopt;
+    c = vector_cone<B>(v.begin(), v.end(), av.begin(), av.end());
+  }
   if (!c) return std::nullopt;
   f.vm = c1->first;
   f.vp = c1->second;
@@ -228,10 +289,39 @@ Vec2<typename B::FT> binding_apex(const Vec2<typename B::FT>& u, const Poly<type
   return pts[best];
 }
 
+/// binding_apex() for exact numbers, on enclosures of the apexes and u
+/// (converted once, not once per predicate: the common regions were 5 % of
+/// rbg/exact on rational D, callgrind), exactly where these do not decide:
+/// the same decisions, the same apex.
+inline const Vec2<ExactQ>& binding_apex_exact(const Vec2<ExactQ>& u, const Poly<ExactQ>& pts,
+                                              const std::vector<exact_iv::IvVec>& ipts, std::size_t count) {
+  using namespace exact_iv;
+  const IvVec U = enclose(u);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < count; ++i) {
+    int sg;
+    {
+      Protect guard;
+      sg = certain_sign(cross(U, ipts[i] - ipts[best]));
+    }
+    if (sg == 2) sg = -ExactBackend::sign_cross_diff(pts[i], pts[best], u);
+    if (sg > 0) best = i;
+  }
+  return pts[best];
+}
+
 /// The four half-planes of R = (cap_i V1_i) cap (cap_i V2_i), i = 0 .. n-1.
 template <Backend B>
 std::vector<HalfPlane<typename B::FT>> common_region(const SideFrame<B>& f) {
   const std::size_t n = f.p.size() - 1;
+  if constexpr (std::is_same_v<B, ExactBackend>) {
+    std::vector<exact_iv::IvVec> ip(n), ia(n);
+    for (std::size_t i = 0; i < n; ++i) ip[i] = exact_iv::enclose(f.p[i]), ia[i] = exact_iv::enclose(f.aux[i]);
+    return {{f.vp, binding_apex_exact(f.vp, f.p, ip, n)},
+            {f.vm, binding_apex_exact(f.vm, f.p, ip, n)},
+            {f.avp, binding_apex_exact(f.avp, f.aux, ia, n)},
+            {f.avm, binding_apex_exact(f.avm, f.aux, ia, n)}};
+  }
   return {{f.vp, binding_apex<B>(f.vp, f.p, n)},
           {f.vm, binding_apex<B>(f.vm, f.p, n)},
           {f.avp, binding_apex<B>(f.avp, f.aux, n)},
@@ -247,7 +337,7 @@ std::optional<Vec2<typename K::FT>> lowest_point(const std::vector<HalfPlane<typ
                                                  const Vec2<typename K::FT>& up) {
   using FT = typename K::FT;
   std::optional<Vec2<FT>> best;
-  FT best_h;
+  FT best_h(0);  // set with best (a value: no uninitialised interval)
   for (std::size_t i = 0; i < hs.size(); ++i)
     for (std::size_t j = i + 1; j < hs.size(); ++j) {
       // intersect_lines(): the crossing of the two boundary lines.
