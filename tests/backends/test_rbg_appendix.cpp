@@ -322,3 +322,98 @@ TEST(RbgPremise, PositivelyOrientedNetThatWindsOverItselfIsRefused) {
 
 }  // namespace
 }  // namespace bguard::test
+
+namespace bguard::test {
+namespace {
+
+// rbg_interval_numbers.hpp: the rounding backends' placements first in
+// plain intervals. Where the intervals decide, the result must be
+// LazyNumbers' (same decisions, same approximations: the meshes are
+// unchanged); where they do not, IntervalNumbers must say so (Undecided)
+// rather than decide.
+TEST(RbgIntervalNumbers, DecidedPlacementsAreTheLazyOnesAndUndecidedOnesThrow) {
+  using F = FloatBackend;
+  using I = IntervalNumbers;
+  using L = LazyNumbers;
+  using FConepair = RbgConstruction<F, ConstructionId::rbg_conepair>;
+  ConstructionContext<F> ctx;
+  ctx.mu = 0.01;
+  std::vector<Piece<F>> pieces;
+  auto add = [&](const Poly<Rational>& c, const std::vector<Rational>& w) {
+    Piece<F> p;
+    for (const auto& v : c) p.c.push_back({nearest_double(v.x), nearest_double(v.y)});
+    for (const auto& x : w) p.w.push_back(nearest_double(x));
+    p.w_hat = F::norm(p.c.front() - p.c.back());
+    pieces.push_back(std::move(p));
+  };
+  add({{0, 0}, {1, 1}, {2, 1}, {3, 0}}, {});
+  auto add_curve = [&](const InputCurve& c) {
+    if (c.is_polynomial()) return add(c.poles, {});
+    const auto form = unit_end_weight_form(homogeneous(c));
+    add(form.p, std::vector<Rational>(form.w.begin(), form.w.end()));
+  };
+  for (const auto& inst : gen::named_instances("rbg-fig7")) add_curve(inst.set.curves.front());
+  const auto d = rational_instance("D", 6, 0);
+  for (std::size_t k = 0; k < 30 && k < d.set.curves.size(); ++k) add_curve(d.set.curves[k]);
+  int decided = 0, undecided = 0, none = 0, frames = 0;
+  for (const auto& p : pieces)
+    for (int side = 0; side < 2; ++side) {
+      const auto f = FConepair::frame(p, side, ctx);
+      if (!f) continue;
+      ++frames;
+      const double w = F::norm(f->p.back() - f->p.front()), delta = ctx.mu * (w * w / p.w_hat);
+      for (bool vis : {false, true}) {
+        const auto lazy = rbg::place_appendix<L>(rbg::copy_frame<L::FT>(*f, [](const Vec2<double>& v) { return L::of(v); }),
+                                                 L::of(delta), vis, true);
+        try {
+          const auto iv = rbg::place_appendix<I>(rbg::copy_frame<I::FT>(*f, [](const Vec2<double>& v) { return I::of(v); }),
+                                                 I::of(delta), vis, true);
+          ASSERT_EQ(bool(iv), bool(lazy));
+          if (!iv) {
+            ++none;
+            continue;
+          }
+          ASSERT_EQ(iv->q.size(), lazy->q.size());
+          EXPECT_EQ(I::approx(iv->tip.x), L::approx(lazy->tip.x));
+          EXPECT_EQ(I::approx(iv->tip.y), L::approx(lazy->tip.y));
+          for (std::size_t i = 0; i < iv->q.size(); ++i) {
+            EXPECT_EQ(I::approx(iv->q[i].x), L::approx(lazy->q[i].x));
+            EXPECT_EQ(I::approx(iv->q[i].y), L::approx(lazy->q[i].y));
+          }
+          ++decided;
+        } catch (const I::Undecided&) {
+          ++undecided;
+        } catch (const CGAL::Uncertain_conversion_exception&) {
+          ++undecided;
+        }
+      }
+      // Sec. 3.3's tip base: tip_base_of() (intervals first) against the lazy path alone.
+      const auto hs = rbg::common_region<F>(*f);
+      std::vector<rbg::HalfPlane<L::FT>> e;
+      for (const auto& h : hs) e.push_back({L::of(h.u), L::of(h.a)});
+      Poly<L::FT> ce;
+      for (const auto& v : f->p) ce.push_back(L::of(v));
+      const auto lazy_base = rbg::tip_base<L>(e, ce, L::of(f->axis.d), L::of(f->axis.n));
+      const auto base = rbg::tip_base_of<F>(hs, f->p, f->axis.d, f->axis.n);
+      ASSERT_EQ(bool(base), bool(lazy_base));
+      if (base) {
+        EXPECT_EQ(base->x, L::approx(lazy_base->x));
+        EXPECT_EQ(base->y, L::approx(lazy_base->y));
+      }
+    }
+  // Both paths are taken here: whole curves (not the pipeline's pieces,
+  // where the intervals decided every App. A placement of rational D_0000)
+  // tie often; every decided placement is the lazy one.
+  EXPECT_GT(decided, 0);
+  EXPECT_GT(undecided, 0);
+  EXPECT_EQ(decided + undecided + none, 2 * frames);
+  // Undecided comparisons and reads throw instead of deciding.
+  EXPECT_THROW(I::compare(I::FT(0, 1), I::FT(0.5)), I::Undecided);
+  EXPECT_THROW(I::sign(I::FT(-1, 1)), I::Undecided);
+  EXPECT_THROW(I::approx(I::FT(1, 2)), I::Undecided);
+  EXPECT_EQ(I::compare(I::FT(0.5), I::FT(0.5)), 0);
+  EXPECT_EQ(I::approx(I::FT(0.25)), 0.25);
+}
+
+}  // namespace
+}  // namespace bguard::test
