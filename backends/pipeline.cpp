@@ -664,7 +664,8 @@ class Mesher {
           double m = std::frexp(std::fabs(v), &e);  // v = m 2^e, m in [1/2, 1)
           long long mi = static_cast<long long>(std::ldexp(m, 53));
           e -= 53;
-          while ((mi & 1) == 0) mi >>= 1, ++e;
+          const int tz = __builtin_ctzll(static_cast<unsigned long long>(mi));  // mi > 0: strip its trailing zeros at once
+          mi >>= tz, e += tz;
           nb = std::size_t(64 - __builtin_clzll(static_cast<unsigned long long>(mi))) + (e > 0 ? std::size_t(e) : 0);
           db = e < 0 ? std::size_t(1 - e) : 1;
         }
