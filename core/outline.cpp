@@ -168,6 +168,40 @@ ImportResult outline_to_curves(const std::vector<Shape>& shapes, const std::stri
     }
   } else {
     for (auto& L : loops) L.orient = orientation(L.segs);
+    // Per loop, once: its curves in homogeneous form and the box of its
+    // control points. A point strictly outside that box is outside every
+    // curve's control box, so winding_number() would return the loop's own
+    // control polygon, a closed polygon whose box excludes the point: winding
+    // 0, decided. The test below skips those loops with that same answer
+    // (clip art has hundreds of loops; most are far from any given vertex).
+    struct LoopGeom {
+      std::vector<HomogeneousCurve> hs;
+      Rational x0, y0, x1, y1;
+    };
+    std::vector<LoopGeom> geom(loops.size());
+    for (std::size_t m = 0; m < loops.size(); ++m) {
+      LoopGeom& g = geom[m];
+      const Vec2<Rational>& p0 = loops[m].segs.front().poles.front();
+      g.x0 = g.x1 = p0.x;
+      g.y0 = g.y1 = p0.y;
+      for (const auto& s : loops[m].segs) {
+        g.hs.push_back(to_homogeneous(s));
+        for (const auto& p : s.poles) {
+          if (p.x < g.x0) g.x0 = p.x;
+          if (p.x > g.x1) g.x1 = p.x;
+          if (p.y < g.y0) g.y0 = p.y;
+          if (p.y > g.y1) g.y1 = p.y;
+        }
+      }
+    }
+    auto loop_winding = [&](const Vec2<Rational>& q, std::size_t m, int& w) {
+      const LoopGeom& g = geom[m];
+      w = 0;
+      if (q.x < g.x0 || q.x > g.x1 || q.y < g.y0 || q.y > g.y1) return true;
+      const auto r = bguard::winding_number(q, g.hs, 64);  // winding_number(q, segs, w)'s default depth
+      w = r.value_or(0);
+      return r.has_value();
+    };
     for (std::size_t l = 0; l < loops.size(); ++l) {
       const Loop& L = loops[l];
       ImportedLoop info{L.shape, L.subpath, res.set.curves.size(), 0, L.orient, false, false, ""};
@@ -189,7 +223,7 @@ ImportResult outline_to_curves(const std::vector<Shape>& shapes, const std::stri
         for (std::size_t m = 0; m < loops.size() && decided; ++m) {
           if (m == l || loops[m].orient == 0) continue;
           int w = 0;
-          if (!winding_number(q, loops[m].segs, w)) decided = false;
+          if (!loop_winding(q, m, w)) decided = false;
           else if (w) outside[loops[m].shape] += w;
         }
       }
