@@ -1,6 +1,7 @@
 #include "clean/fill_union.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -80,12 +81,15 @@ int edge_crossing(const Vec2<Rational>& a, const Vec2<Rational>& b, const Vec2<R
   return up && o > 0 ? 1 : (down && o < 0 ? -1 : 0);
 }
 
+struct SubCurve;
+
 /// One loop's curves with their control polygons and boxes, for windings.
 struct LoopGeom {
   std::vector<HomogeneousCurve> curves;
   std::vector<Poly<Rational>> points;
   std::vector<Box> boxes;
   std::optional<Box> box;
+  std::vector<std::unique_ptr<SubCurve>> trees;  ///< per curve, built on first use (loop_winding)
 };
 
 /// The crossings of the homotopic polygon of h (loop_area.cpp's
@@ -108,16 +112,63 @@ std::optional<int> curve_crossings(const HomogeneousCurve& h, const Poly<Rationa
   return *a + *c;
 }
 
+/// A curve's bisection tree, built on demand and kept for the whole union:
+/// every side point asks the same loops' curves, and near a piece its
+/// neighbours (and the piece's own loop) are bisected along the same first
+/// levels for every side point and every try of side_points(). The nodes hold
+/// exactly the sub-curves curve_crossings() would compute again (the same
+/// exact numbers, so the same crossings); levels from kTreeDepth on are
+/// computed and dropped as before, which bounds the memory kept.
+struct SubCurve {
+  HomogeneousCurve h;
+  Poly<Rational> p;
+  Box b;
+  std::unique_ptr<SubCurve> l, r;
+};
+constexpr int kTreeDepth = 16;
+std::unique_ptr<SubCurve> sub_curve(HomogeneousCurve h) {
+  auto s = std::make_unique<SubCurve>();
+  s->p = euclidean_points(h);
+  s->b = box_of(s->p);
+  s->h = std::move(h);
+  return s;
+}
+
+/// curve_crossings() on a node of the tree: the same recursion, with the
+/// first kTreeDepth levels kept.
+std::optional<int> tree_crossings(SubCurve& s, const Vec2<Rational>& q, int depth) {
+  if (depth >= kTreeDepth) return curve_crossings(s.h, s.p, q, depth);
+  const Box& b = s.b;
+  if (b.y0 > q.y || b.y1 <= q.y || b.x1 < q.x) return 0;
+  if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1) {
+    int w = 0;
+    for (std::size_t k = 0; k + 1 < s.p.size(); ++k) w += edge_crossing(s.p[k], s.p[k + 1], q);
+    return w;
+  }
+  if (depth >= 200) return std::nullopt;  // as in curve_crossings (unreachable while kTreeDepth < 200)
+  if (!s.l) {
+    auto [l, r] = bisect(s.h);
+    s.l = sub_curve(std::move(l));
+    s.r = sub_curve(std::move(r));
+  }
+  const auto a = tree_crossings(*s.l, q, depth + 1);
+  if (!a) return std::nullopt;
+  const auto c = tree_crossings(*s.r, q, depth + 1);
+  if (!c) return std::nullopt;
+  return *a + *c;
+}
+
 /// loop_area's winding_number(q, chain), the same number, curve by curve:
 /// the polygon's edges are the curves' own (each sub-curve's last point
 /// starts the next), so the sum of crossings splits over the curves; a
 /// curve whose box lies wholly above, below or left of q contributes none.
-std::optional<int> loop_winding(const Vec2<Rational>& q, const LoopGeom& g) {
+std::optional<int> loop_winding(const Vec2<Rational>& q, LoopGeom& g) {
   int w = 0;
   for (std::size_t i = 0; i < g.curves.size(); ++i) {
     const Box& b = g.boxes[i];
     if (b.y0 > q.y || b.y1 <= q.y || b.x1 < q.x) continue;
-    const auto r = curve_crossings(g.curves[i], g.points[i], q, 0);
+    if (!g.trees[i]) g.trees[i] = sub_curve(g.curves[i]);
+    const auto r = tree_crossings(*g.trees[i], q, 0);
     if (!r) return std::nullopt;
     w += *r;
   }
@@ -168,6 +219,7 @@ void union_filled_loops(Work& w) {
   for (std::size_t l = 0; l < curves.size(); ++l) {
     LoopGeom& g = geom[l];
     g.curves = curves[l];
+    g.trees.resize(g.curves.size());
     for (const auto& h : curves[l]) {
       g.points.push_back(euclidean_points(h));
       const Box b = box_of(g.points.back());
