@@ -937,6 +937,27 @@ struct PairChecker {
       if (r == Tri::unknown) {
         make_exact(cx, a);
         make_exact(cx, b);
+      }
+      if (r == Tri::unknown && sa < 0 && (shares_end_point(*a.ex, *b.ex) || nested_hulls(a, b))) {
+        // Decided without evaluating, with the exact test's answer "no" (no
+        // crossing; the generic test sets no hint):
+        // - an end control point of one piece equals one of the other's:
+        //   that point is in both ranges along every direction (no strict
+        //   separation), and the end lies in the other's strip (no crossing
+        //   certificate). Pieces touching at an untagged point (duplicated
+        //   or overlapping paths, T-junctions) stay undecided down to the
+        //   give-up size, ~2 x 200 levels of mpq tests on ~600-bit numbers;
+        // - one piece's control hull lies in the other's (nested_hulls): no
+        //   direction separates nested ranges, and the inner piece's ends
+        //   are inside the outer's strip.
+        // Counted as the local-frame filter call and the exact fallback it
+        // replaces (what these pairs took before).
+        cx.st.filter_calls += 1;
+        ++cx.st.exact_fallbacks;
+        r = Tri::no;
+        crossing = false;
+        hint = -1;
+      } else if (r == Tri::unknown) {
         // Second filter: the same test in the frame of a (pair_test is
         // invariant under translation: ranges along a direction, cones and
         // strips are all differences). B's local points are moved by the
@@ -986,6 +1007,43 @@ struct PairChecker {
       }
     }
   }
+  /// Does an end control point of A equal an end control point of B (exactly)?
+  static bool shares_end_point(const Poly<Q>& A, const Poly<Q>& B) {
+    return A.front() == B.front() || A.front() == B.back() || A.back() == B.front() || A.back() == B.back();
+  }
+  /// Is one piece's control hull inside the other's? True when the two
+  /// curves have the same exact restricted geometry (poles, and weights when
+  /// rational), possibly reversed, and one piece's parameter interval lies in
+  /// the other's (mapped by t -> 1 - t when reversed): a sub-curve's
+  /// de Casteljau control points are convex combinations of the curve's
+  /// (positive weights for rational curves), so its hull is inside.
+  bool nested_hulls(const Piece& a, const Piece& b) {
+    const int g = relation(a.curve, b.curve);
+    if (g == 0) return false;
+    const Q alo = g == 1 ? a.lo : Q(1 - a.hi), ahi = g == 1 ? a.hi : Q(1 - a.lo);
+    return (alo >= b.lo && ahi <= b.hi) || (b.lo >= alo && b.hi <= ahi);
+  }
+  /// 1: curves ca, cb have equal exact restricted poles (and weights), 2:
+  /// equal after reversing one, 0: neither (memoised per curve pair).
+  int relation(int ca, int cb) {
+    const auto [it, fresh] = same_geometry.emplace(exact_pair(ca, cb), 0);
+    if (!fresh) return it->second;
+    const CurveData &x = cx.cd[ca], &y = cx.cd[cb];
+    if (x.rational != y.rational || x.e.size() != y.e.size()) return 0;
+    const std::size_t n = x.e.size();
+    auto equal = [&](bool rev) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = rev ? n - 1 - i : i;
+        if (x.e[i] != y.e[j]) return false;
+        if (x.rational && x.hw[i].x != y.hw[j].x) return false;
+      }
+      return true;
+    };
+    it->second = equal(false) ? 1 : (equal(true) ? 2 : 0);
+    return it->second;
+  }
+  std::unordered_map<std::uint64_t, int> same_geometry;
+
   long vertex_count = 0;
   /// Curve pairs (exact_pair) that reported, or were skipped as reported
   /// (pair_key is a hash): never recorded as clean in an InputCheckCache.

@@ -177,6 +177,39 @@ TEST(CleanDuplicates, ExactAndReversedDuplicatesMerged) {
   EXPECT_EQ(segments(r.set), segments(make(square(0, 0, 1, 1, "sq"))));
 }
 
+TEST(CleanDuplicates, DuplicatedCubicsInTheInputCheck) {
+  // Clip art repeats paths (a shape and its copy, or the copy reversed). The
+  // exact check cannot separate a curve from its duplicate: the pair is
+  // subdivided to the give-up size and reported as not certified (the
+  // pieces touching at untagged points and nested pieces are decided
+  // without mpq tests, core/input_checks.cpp, with the same answer). The
+  // clean-up merges them, and a lens of two different cubics between the
+  // same two end points stays certified clean.
+  const InputCurve a = curve({P(0, 0), P(1, 3), P(4, 3), P(5, 0)}, {}, "a");
+  const InputCurve b = curve({P(0, 0), P(1, 3), P(4, 3), P(5, 0)}, {}, "copy");
+  const InputCurve r = curve({P(5, 0), P(4, 3), P(1, 3), P(0, 0)}, {}, "reversed");
+  const InputCurve w = curve({P(0, 0), P(2, 2), P(5, 0)}, {Q(1), q("1/3"), Q(1)}, "arc");
+  const InputCurve wr = curve({P(5, 0), P(2, 2), P(0, 0)}, {Q(1), q("1/3"), Q(1)}, "arc reversed");
+  for (const auto& [x, y] : {std::pair{a, b}, std::pair{a, r}, std::pair{w, wr}}) {
+    const InputCheckResult chk = check_input_assumptions(make({x, y}, DomainMode::bbox));
+    std::size_t pairs = 0;
+    for (const Violation& v : chk.violations) {
+      if (v.kind != ViolationKind::intersection) continue;
+      ++pairs;
+      EXPECT_EQ(v.curve_a, 0);
+      EXPECT_EQ(v.curve_b, 1);
+      EXPECT_FALSE(v.certified);
+      EXPECT_NE(v.message.find("pieces smaller than 2^-200"), std::string::npos) << v.message;
+    }
+    EXPECT_EQ(pairs, 1u);
+    const CleanResult c = run(make({x, y}, DomainMode::bbox));
+    EXPECT_EQ(count(c, "duplicate_merged") + count(c, "reversed_duplicate_merged"), 1u);
+    EXPECT_EQ(c.set.curves.size(), 1u);
+  }
+  const InputCurve lens = curve({P(0, 0), P(1, -3), P(4, -3), P(5, 0)}, {}, "lens");
+  EXPECT_TRUE(check_input_assumptions(make({a, lens}, DomainMode::bbox)).ok());
+}
+
 TEST(CleanDuplicates, ElevatedDuplicateMerged) {
   // A quadratic and the same curve written as a cubic.
   const InputCurve a = curve({P(0, 0), P(3, 3), P(6, 0)}, {}, "quad");
