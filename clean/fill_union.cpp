@@ -36,10 +36,18 @@ Box box_of(const Poly<Rational>& p) {
   return b;
 }
 bool overlap(const Box& a, const Box& b) { return !(a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0); }
+/// A box's corners as doubles (mpq_get_d: monotone, so a strict order of the
+/// doubles is the same strict order of the exact corners).
+struct DBox {
+  double x0, y0, x1, y1;
+};
+DBox dbox(const Box& b) { return {to_double(b.x0), to_double(b.y0), to_double(b.x1), to_double(b.y1)}; }
+/// Certainly disjoint (then overlap() is false); otherwise undecided.
+bool apart(const DBox& a, const DBox& b) { return a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0; }
 
 /// Two points on either side of piece k, certified (header comment).
-bool side_points(const Work& w, const std::vector<std::size_t>& live, const std::vector<Box>& boxes, std::size_t k,
-                 Vec2<Rational>& qp, Vec2<Rational>& qm) {
+bool side_points(const Work& w, const std::vector<std::size_t>& live, const std::vector<Box>& boxes,
+                 const std::vector<DBox>& dboxes, std::size_t k, Vec2<Rational>& qp, Vec2<Rational>& qm) {
   const HomogeneousCurve h = restricted(w.pieces[k].curve);
   auto [L, R] = bisect(h);
   const Poly<Rational> pl = euclidean_points(L);
@@ -59,8 +67,16 @@ bool side_points(const Work& w, const std::vector<std::size_t>& live, const std:
     local.curves.push_back(make_line(m, qp, "side+", CurveRole::boundary));
     local.curves.push_back(make_line(m, qm, "side-", CurveRole::boundary));
     const Box sb = box_of({qp, qm});
+    // The neighbours: every live piece's box against the segments' box. The
+    // exact comparisons multiply large numerators and denominators (qp, qm
+    // are m +- n 2^-e), and this scan runs for every try of every piece: on
+    // clip art with thousands of pieces it was most of the union's time
+    // (fireworks_ganson3.svg, perf). Doubles decide the boxes that are
+    // certainly apart; the rest are compared exactly (the same neighbours).
+    const DBox dsb = dbox(sb);
     for (std::size_t i = 0; i < live.size(); ++i)
-      if (live[i] != k && overlap(boxes[i], sb)) local.curves.push_back(w.pieces[live[i]].curve);
+      if (live[i] != k && !apart(dboxes[i], dsb) && overlap(boxes[i], sb))
+        local.curves.push_back(w.pieces[live[i]].curve);
     // Only the pairs with the four new curves are asked about (the same
     // answers for them; the neighbours' own pairs are not this test's).
     const InputCheckResult chk = w.check(local, 4);
@@ -215,6 +231,8 @@ void union_filled_loops(Work& w) {
   // subdividing it.
   std::vector<Box> boxes;
   for (std::size_t j : live) boxes.push_back(box_of(euclidean_points(restricted(w.pieces[j].curve))));
+  std::vector<DBox> dboxes;
+  for (const Box& b : boxes) dboxes.push_back(dbox(b));
   std::vector<LoopGeom> geom(curves.size());
   for (std::size_t l = 0; l < curves.size(); ++l) {
     LoopGeom& g = geom[l];
@@ -249,7 +267,7 @@ void union_filled_loops(Work& w) {
   for (std::size_t k : to_classify) {
     Vec2<Rational> qp, qm;
     long tp = -1, tm = -1;
-    if (!side_points(w, live, boxes, k, qp, qm) || !top_shape(qp, tp) || !top_shape(qm, tm)) {
+    if (!side_points(w, live, boxes, dboxes, k, qp, qm) || !top_shape(qp, tp) || !top_shape(qm, tm)) {
       w.note(w.change("union", "union_undecided", k,
                       "the windings on its two sides could not be certified (no clear side points within 2^-40 of "
                       "its size); role kept"));
