@@ -568,18 +568,22 @@ template <Backend B>
 std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<typename B::FT>>& hs,
                                                 const Poly<typename B::FT>& c, const Vec2<typename B::FT>& d,
                                                 const Vec2<typename B::FT>& up) {
+  // The tip base in number kind N (IntervalNumbers or LazyNumbers), from the backend's inputs.
+  auto in = [&]<class N>() {
+    std::vector<HalfPlane<typename N::FT>> e;
+    e.reserve(hs.size());
+    for (const auto& h : hs) e.push_back({N::of(h.u), N::of(h.a)});
+    Poly<typename N::FT> ce;
+    ce.reserve(c.size());
+    for (const auto& v : c) ce.push_back(N::of(v));
+    return tip_base<N>(e, ce, N::of(d), N::of(up));
+  };
   if constexpr (!std::is_same_v<B, ExactBackend>) {
     // First in plain intervals: LazyNumbers' decisions and approximations
     // whenever these intervals decide everything (rbg_interval_numbers.hpp).
     using I = IntervalNumbers;
     try {
-      std::vector<HalfPlane<I::FT>> e;
-      e.reserve(hs.size());
-      for (const auto& h : hs) e.push_back({I::of(h.u), I::of(h.a)});
-      Poly<I::FT> ce;
-      ce.reserve(c.size());
-      for (const auto& v : c) ce.push_back(I::of(v));
-      const auto x = tip_base<I>(e, ce, I::of(d), I::of(up));
+      const auto x = in.template operator()<I>();
       if (!x) return std::nullopt;
       return Vec2<typename B::FT>{typename B::FT(I::approx(x->x)), typename B::FT(I::approx(x->y))};
     } catch (const IntervalNumbers::Undecided&) {
@@ -587,13 +591,7 @@ std::optional<Vec2<typename B::FT>> tip_base_of(const std::vector<HalfPlane<type
     }
   }
   using L = LazyNumbers;
-  std::vector<HalfPlane<L::FT>> e;
-  e.reserve(hs.size());
-  for (const auto& h : hs) e.push_back({L::of(h.u), L::of(h.a)});
-  Poly<L::FT> ce;
-  ce.reserve(c.size());
-  for (const auto& v : c) ce.push_back(L::of(v));
-  const auto x = tip_base<L>(e, ce, L::of(d), L::of(up));
+  const auto x = in.template operator()<L>();
   if (!x) return std::nullopt;
   if constexpr (std::is_same_v<B, ExactBackend>) return Vec2<ExactQ>{L::exact(x->x), L::exact(x->y)};
   else return Vec2<typename B::FT>{typename B::FT(L::approx(x->x)), typename B::FT(L::approx(x->y))};
