@@ -74,7 +74,6 @@
 
 #include "backends/backend_concept.hpp"
 #include "backends/exact_backend.hpp"
-#include "backends/rbg_interval_numbers.hpp"
 #include "backends/lazy_numbers.hpp"
 #include "core/bezier.hpp"
 #include "core/vec2.hpp"
@@ -536,24 +535,12 @@ template <Backend B, class Frame>
 std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility,
                                                     const typename B::FT* delta_per_w = nullptr) {
   using V = Vec2<typename B::FT>;
-  if constexpr (!std::is_same_v<B, ExactBackend>) {
-    // First in plain intervals: LazyNumbers' decisions and approximations
-    // whenever these intervals decide everything (rbg_interval_numbers.hpp).
-    using I = IntervalNumbers;
-    try {
-      const auto e = copy_frame<I::FT>(f, [](const V& v) { return I::of(v); });
-      const auto row = place_appendix<I>(e, I::of(delta), visibility, true);
-      if (!row) return std::nullopt;
-      auto back = [](const Vec2<I::FT>& v) { return V{I::approx(v.x), I::approx(v.y)}; };
-      SecondRow<B> r;
-      r.tip = back(row->tip);
-      r.d = back(row->d);
-      for (const auto& q : row->q) r.q.push_back(back(q));
-      return r;
-    } catch (const IntervalNumbers::Undecided&) {
-    } catch (const CGAL::Uncertain_conversion_exception&) {
-    }
-  }
+  // Not first in plain intervals (as Sec. 3.3's tip base is, tip_base_of()):
+  // measured on rational C/D (issue 9, session 9), App. A's interval pass
+  // took 37 % fewer instructions but 5-10 % more wall time than the lazy
+  // numbers alone on rbg-conepair/float and rbg-visibility/float, and
+  // without it steps 1-2 were 4-8 % faster than before the pass existed
+  // (interleaved pinned runs); docs/design.md "Plain intervals before lazy numbers".
   using L = LazyNumbers;
   const auto e = copy_frame<L::FT>(f, [](const V& v) { return L::of(v); });
   const bool unit_d = !std::is_same_v<B, ExactBackend> || !delta_per_w;
