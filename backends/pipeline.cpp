@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include "backends/bisect_until_guardable.hpp"
@@ -148,27 +149,21 @@ class Mesher {
 
   /// Prepares the step-5 retry `attempt` (1: refine around the failed
   /// straight triangles, 2: refine everywhere): false when there is none to
-  /// make (another step failed, step (3) already refined everywhere, or no
-  /// self-check). Steps (3)-(5) start again from the pieces of step (2).
+  /// make (another step failed, or no self-check; a requested refinement,
+  /// --step3 cdt, already ran with the user's criteria). Steps (3)-(5)
+  /// start again from the pieces of step (2).
   bool retry_with_refinement(int attempt) {
-    // A requested refinement (--step3 cdt) already ran with the user's criteria.
     if (res_.failed_step != Step::straight_elements || !self_check_ || failed_straight_boxes_.empty() ||
         opt_.step3.refine)
       return false;
-    if (attempt == 1) {
-      refine_regions_ = failed_straight_boxes_;
-    } else {
-      refine_regions_.clear();
-      refine_everywhere_ = true;
-    }
-    retry_refined_ = true;
     if (first_failure_.empty()) first_failure_ = res_.reason;
-    failed_before_retry_ += failed_straight_boxes_.size();
     // The retried stages' counters describe the run that is kept; their
     // times add up both (run()).
+    const std::size_t failed = res_.stats.count("step5", "failed_straight_before_retry") + failed_straight_boxes_.size();
     for (const char* k : {"step3", "step4", "step5"}) res_.stats.stage(k).counts.clear();
     res_.stats.stage("step3").count("refinement_retries") = std::size_t(attempt);
-    res_.stats.stage("step5").count("failed_straight_before_retry") = failed_before_retry_;
+    res_.stats.stage("step5").count("failed_straight_before_retry") = failed;
+    retry_regions_ = attempt == 1 ? std::move(failed_straight_boxes_) : std::vector<ExactBox>{};
     failed_straight_boxes_.clear();
     vertices_.clear();
     vertex_index_.clear();
@@ -378,7 +373,8 @@ class Mesher {
       constraints.insert(constraints.end(), {{c0, c1}, {c1, c2}, {c2, c3}, {c3, c0}});
     }
     DomainTriangulation tri;
-    if (!opt_.step3.refine && !retry_refined_) {
+    const bool refine = opt_.step3.refine || retry_regions_.has_value();
+    if (!refine) {
       tri = triangulate_domain<B>(vertices_, constraints);
     } else {
       // Delaunay refinement of the straight region (issue 12): BG Sec. 3.4
@@ -394,7 +390,7 @@ class Mesher {
       crit.guard_constraints = guard_count;  // the rectangle's sides come after the guard edges
       crit.max_points = opt_.max_pieces;
       crit.short_points = opt_.short_choices;
-      if (retry_refined_ && !refine_everywhere_) crit.regions = refine_regions_;
+      if (retry_regions_) crit.regions = *retry_regions_;  // empty: everywhere
       const std::size_t before = vertices_.size();
       tri = refine_domain<B>(vertices_, constraints, crit);
       for (std::size_t i = before; i < vertices_.size(); ++i) vertex_index_.emplace(vertices_[i], i);
@@ -411,7 +407,7 @@ class Mesher {
     // where its neighbour allows (flip_double_guard_triangles.hpp: two
     // elements fewer than a split). Not after a refinement, whose
     // triangles keep their angle criterion.
-    if (!opt_.step3.refine && !retry_refined_)
+    if (!refine)
       stage_->count("flipped_triangles") = flip_double_guard_triangles<B>(tri.faces, vertices_, guard_edges_);
     // Split the remaining triangles edge-adjacent to two (or three) guarding
     // triangles at their centroid, so every straight triangle touches at most one (Sec. 3.4 (3)).
@@ -479,18 +475,9 @@ class Mesher {
   }
 
   /// The exact bounding box of a triangle's corners.
-  std::array<Vec2<Rational>, 2> box_of(const std::array<std::size_t, 3>& f) const {
-    std::array<Vec2<Rational>, 2> b;
-    for (int k = 0; k < 3; ++k) {
-      const Vec2<Rational> p{B::to_rational(vertices_[f[k]].x), B::to_rational(vertices_[f[k]].y)};
-      if (k == 0) {
-        b = {p, p};
-        continue;
-      }
-      b[0].x = std::min(b[0].x, p.x), b[0].y = std::min(b[0].y, p.y);
-      b[1].x = std::max(b[1].x, p.x), b[1].y = std::max(b[1].y, p.y);
-    }
-    return b;
+  ExactBox box_of(const std::array<std::size_t, 3>& f) const {
+    auto q = [&](std::size_t i) { return Vec2<Rational>{B::to_rational(vertices_[i].x), B::to_rational(vertices_[i].y)}; };
+    return exact_box(q(f[0]), q(f[1]), q(f[2]));
   }
 
   /// A straight element's interior points (straight_element.hpp).
@@ -579,9 +566,9 @@ class Mesher {
       }
     }
     if (!failed_straight_boxes_.empty()) {
-      if (retry_refined_)
+      if (retry_regions_)
         res_.reason += std::string(" (after step 3 was refined ") +
-                       (refine_everywhere_ ? "everywhere" : "around the failed triangles") +
+                       (retry_regions_->empty() ? "everywhere" : "around the failed triangles") +
                        "; before that: " + first_failure_ + ")";
       return false;
     }
@@ -710,10 +697,9 @@ class Mesher {
   std::vector<V> curved_nets_, straight_nets_;
   std::vector<FT> curved_weights_;
   // The float backend's step-5 retry (retry_with_refinement).
-  std::vector<std::array<Vec2<Rational>, 2>> failed_straight_boxes_;  ///< boxes of the straight triangles that failed
-  std::vector<std::array<Vec2<Rational>, 2>> refine_regions_;  ///< where the retry's step 3 refines
-  bool retry_refined_ = false, refine_everywhere_ = false;
-  std::size_t failed_before_retry_ = 0;  ///< failed straight triangles over the attempts before the kept one
+  std::vector<ExactBox> failed_straight_boxes_;  ///< boxes of the straight triangles that failed
+  /// Set while steps (3)-(5) are retried: where step (3) refines (empty: everywhere).
+  std::optional<std::vector<ExactBox>> retry_regions_;
   std::string first_failure_;  ///< the first attempt's message, kept for the final one
 };
 

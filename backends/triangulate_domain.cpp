@@ -222,12 +222,9 @@ class Refiner {
   /// The triangle's bounding box meets a box of crit_.regions (or there are none); exact.
   bool in_regions(const QP& a, const QP& b, const QP& c) const {
     if (crit_.regions.empty()) return true;
-    const Rational& x0 = std::min({a.x, b.x, c.x});
-    const Rational& x1 = std::max({a.x, b.x, c.x});
-    const Rational& y0 = std::min({a.y, b.y, c.y});
-    const Rational& y1 = std::max({a.y, b.y, c.y});
-    for (const auto& r : crit_.regions)
-      if (!(x1 < r[0].x || r[1].x < x0 || y1 < r[0].y || r[1].y < y0)) return true;
+    const ExactBox t = exact_box(a, b, c);
+    for (const ExactBox& r : crit_.regions)
+      if (boxes_meet(t, r)) return true;
     return false;
   }
 
@@ -426,6 +423,14 @@ class Refiner {
 };
 
 }  // namespace
+
+ExactBox exact_box(const QP& a, const QP& b, const QP& c) {
+  return {QP{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y})}, QP{std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})}};
+}
+
+bool boxes_meet(const ExactBox& p, const ExactBox& q) {
+  return !(p[1].x < q[0].x || q[1].x < p[0].x || p[1].y < q[0].y || q[1].y < p[0].y);
+}
 
 bool refinement_bad_shape(const QP& a, const QP& b, const QP& c, const Step3Refinement& crit) {
   const IP ia = ival(a), ib = ival(b), ic = ival(c);

@@ -27,6 +27,13 @@ namespace bguard {
 /// bounding-rectangle side in that position is split at a point between its
 /// ends instead (Ruppert's rule: the rectangle stays the same rectangle,
 /// tiled by more edges, which the partition check accepts).
+/// A closed axis-parallel box, exactly: lower-left and upper-right corners.
+using ExactBox = std::array<Vec2<Rational>, 2>;
+/// The bounding box of a triangle's corners.
+ExactBox exact_box(const Vec2<Rational>& a, const Vec2<Rational>& b, const Vec2<Rational>& c);
+/// True iff two closed boxes share a point.
+bool boxes_meet(const ExactBox& p, const ExactBox& q);
+
 struct Step3Refinement {
   Rational min_sin2 = 0;   ///< bad: sin^2 of the smallest angle < min_sin2 (decided exactly); 0: no angle criterion
   Rational max_edge2 = 0;  ///< bad: an edge's squared length > max_edge2 (exactly); 0: no size criterion
@@ -38,7 +45,7 @@ struct Step3Refinement {
   /// empty: everywhere. The float backend's step-5 retry (issue 11) refines
   /// only around the straight triangles whose rounded nets failed, so the
   /// rest of the mesh stays the plain triangulation.
-  std::vector<std::array<Vec2<Rational>, 2>> regions;
+  std::vector<ExactBox> regions;
 };
 
 /// What the refinement did (step 3's counters).
