@@ -945,9 +945,23 @@ struct RbgConstruction {
       // mu w / w_hat: the same rationals, rbg_appendix_placement.hpp).
       std::optional<FT> delta_per_w;
       if constexpr (std::is_same_v<B, ExactBackend>) delta_per_w = ctx.mu * (w0 / p.w_hat);
-      auto row = rbg::place_appendix_filtered<B>(f, delta, vis, delta_per_w ? &*delta_per_w : nullptr);
+      const auto lazy_row = rbg::place_appendix_lazy<B>(f, delta, vis, delta_per_w ? &*delta_per_w : nullptr);
       const V& n = f.axis.n;
       auto lower = [&](const V& tip) { return !sec33 || B::compare(dot(n, tip), dot(n, sec33->tip)) < 0; };
+      // Exact: decided on the lazy numbers, so that only a placement that
+      // wins is evaluated in GMP (App. A's tip lost to Sec. 3.3's in about
+      // 40 % of the placements on rational C; issue 9). Rounding backends
+      // compare the doubles they would keep.
+      std::optional<rbg::SecondRow<B>> row;
+      if (lazy_row) {
+        if constexpr (std::is_same_v<B, ExactBackend>) {
+          using L = LazyNumbers;
+          if (!sec33 || L::compare(dot(L::of(n), lazy_row->tip), L::of(dot(n, sec33->tip))) < 0)
+            row = rbg::placement_in<B>(*lazy_row);
+        } else if (auto r = rbg::placement_in<B>(*lazy_row); lower(r.tip)) {
+          row = std::move(r);
+        }
+      }
       // A rounding backend keeps App. A's doubles only if their net meets
       // the premise of Theorem 1 (q_i can lie within rounding of a narrow
       // trimmed segment's ends). Both backends keep an App. A net only if
@@ -975,7 +989,7 @@ struct RbgConstruction {
         if (ctx.appendix_uncertified_placements) ++*ctx.appendix_uncertified_placements;
         return false;
       };
-      if (row && lower(row->tip)) {
+      if (row) {
         Placement pl{row->tip, std::move(row->q), row->d};
         if (acceptable(pl)) return pl;
         // Rounding backends: else the exact placement rounded once (every

@@ -532,8 +532,8 @@ std::optional<SecondRow<B>> place_appendix_exactly(const Frame& f, const typenam
 /// the net uses only as a direction (Theorem 1: rows parallel to d). A
 /// rounding backend keeps the normalised frame (its doubles unchanged).
 template <Backend B, class Frame>
-std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility,
-                                                    const typename B::FT* delta_per_w = nullptr) {
+std::optional<SecondRow<LazyNumbers>> place_appendix_lazy(const Frame& f, const typename B::FT& delta, bool visibility,
+                                                         const typename B::FT* delta_per_w = nullptr) {
   using V = Vec2<typename B::FT>;
   // Not first in plain intervals (as Sec. 3.3's tip base is, tip_base_of()):
   // measured on rational C/D (issue 9, session 9), App. A's interval pass
@@ -544,17 +544,33 @@ std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typena
   using L = LazyNumbers;
   const auto e = copy_frame<L::FT>(f, [](const V& v) { return L::of(v); });
   const bool unit_d = !std::is_same_v<B, ExactBackend> || !delta_per_w;
-  const auto row = place_appendix<L>(e, L::of(unit_d ? delta : *delta_per_w), visibility, unit_d);
-  if (!row) return std::nullopt;
+  return place_appendix<L>(e, L::of(unit_d ? delta : *delta_per_w), visibility, unit_d);
+}
+
+/// A lazy placement in B's numbers: exact values (each number's DAG
+/// evaluated once) or doubles within the intervals (LazyNumbers::approx).
+template <Backend B>
+SecondRow<B> placement_in(const SecondRow<LazyNumbers>& row) {
+  using L = LazyNumbers;
+  using V = Vec2<typename B::FT>;
   auto back = [](const Vec2<L::FT>& v) {
     if constexpr (std::is_same_v<B, ExactBackend>) return V{L::exact(v.x), L::exact(v.y)};
     else return V{L::approx(v.x), L::approx(v.y)};
   };
   SecondRow<B> r;
-  r.tip = back(row->tip);
-  r.d = back(row->d);
-  for (const auto& q : row->q) r.q.push_back(back(q));
+  r.tip = back(row.tip);
+  r.d = back(row.d);
+  for (const auto& q : row.q) r.q.push_back(back(q));
   return r;
+}
+
+/// place_appendix_lazy() in B's numbers.
+template <Backend B, class Frame>
+std::optional<SecondRow<B>> place_appendix_filtered(const Frame& f, const typename B::FT& delta, bool visibility,
+                                                    const typename B::FT* delta_per_w = nullptr) {
+  const auto row = place_appendix_lazy<B>(f, delta, visibility, delta_per_w);
+  if (!row) return std::nullopt;
+  return placement_in<B>(*row);
 }
 
 }  // namespace bguard::rbg
