@@ -191,9 +191,13 @@ TYPED_TEST(FloatCertifiedTest, Fig19CornerIsMeshedAndCertified) {
 }
 
 // The step-5 retry runs only after a step-5 failure: not on an input whose
-// plain run succeeds (its counters stay 0), and not after a requested
-// refinement (--step3 cdt), which already ran with the user's criteria.
-TEST(FloatStep5Retry, OnlyAfterAFailureAndNotAfterARequestedRefinement) {
+// plain run succeeds (its counters stay 0). A requested refinement (--step3
+// cdt) is never retried (retry_with_refinement()); no input is known on which
+// the requested refinement still fails step 5 in doubles (tried: the Fig. 19
+// corner at 1e-30 .. 1e-100 degrees, scaled 1e-3 .. 1e6, cdt angles 0.01 .. 20.7),
+// so what is checked here is that the requested refinement alone meshes the
+// Fig. 19 corner on float, whose plain step 3 fails step 5 (test above).
+TEST(FloatStep5Retry, OnlyAfterAFailureAndARequestedRefinementMeshesFig19Alone) {
   const auto inst = gen::named_instances("bg-fig3").front();
   PipelineOptions opt;
   const auto r = run_pipeline<FloatBackend>(inst.set, opt);
@@ -201,9 +205,13 @@ TEST(FloatStep5Retry, OnlyAfterAFailureAndNotAfterARequestedRefinement) {
   EXPECT_EQ(r.stats.count("step3", "refinement_retries"), 0u);
   EXPECT_EQ(r.stats.count("step5", "failed_straight_before_retry"), 0u);
   opt.step3 = *parse_step3("cdt");
-  const auto c = run_pipeline<FloatBackend>(gen::named_instances("bg-fig19").front().set, opt);
+  const auto fig19 = gen::named_instances("bg-fig19").front();
+  const auto c = run_pipeline<FloatBackend>(fig19.set, opt);
   ASSERT_TRUE(c.ok) << c.reason;
   EXPECT_EQ(c.stats.count("step3", "refinement_retries"), 0u);
+  EXPECT_EQ(c.stats.count("step5", "failed_straight_before_retry"), 0u);
+  EXPECT_GT(c.stats.count("step3", "steiner_points"), 0u);
+  EXPECT_TRUE(certify(c, fig19.set).certified());
 }
 
 // Translation and scaling invariance of the outcome: the same input moved

@@ -293,6 +293,58 @@ TEST(RbgAppendix, HeightsAreChordDistancesSoTheTallerPieceIsBisected) {
   EXPECT_TRUE(certified(r, inst.set));
 }
 
+/// Instance `index` of `bguard gen DATASET --seed 1 --count count` (polynomial).
+gen::Instance polynomial_instance(const char* dataset, std::size_t count, std::size_t index) {
+  gen::GenParams gp;
+  gp.dataset = dataset;
+  gp.count = count;
+  EXPECT_EQ(gen::validate(gp), "");
+  return gen::generate_instance(gp, index);
+}
+
+template <class Backend>
+void expect_visibility_is_conepair_on_polynomial_input() {
+  // With unit weights the auxiliary points are the control points (RBG
+  // Sec. 3.3: p'_i = (1 - w_i) o + w_i p_i), so the red cones are the blue
+  // ones and s2_i = s1_i. The visibility cone contains the blue cone (App. A),
+  // so visibility segment cap s2_i = s1_i cap s2_i = k_i, which is already
+  // well-ordered (App. A Prop. 1): trimming leaves it, and both constructions
+  // place the same second row. Their meshes must be equal point for point.
+  for (const char* ds : {"A", "B", "C", "D"})
+    for (std::size_t index : {0u, 1u}) {
+      const auto inst = polynomial_instance(ds, 2, index);
+      SCOPED_TRACE(inst.name);
+      const auto cp = mesh<Backend>(inst.set, ConstructionId::rbg_conepair);
+      const auto vis = mesh<Backend>(inst.set, ConstructionId::rbg_visibility);
+      ASSERT_TRUE(cp.ok) << cp.reason;
+      ASSERT_TRUE(vis.ok) << vis.reason;
+      EXPECT_GT(cp.stats.count("step1", "pieces"), 0u);
+      EXPECT_EQ(cp.mesh.triangles, vis.mesh.triangles);
+      EXPECT_EQ(cp.mesh.curved, vis.mesh.curved);
+      for (const char* st : {"step1", "step2"})
+        EXPECT_EQ(cp.stats.count(st, "bisections"), vis.stats.count(st, "bisections")) << st;
+      if constexpr (std::is_same_v<Backend, ExactBackend>) {
+        EXPECT_TRUE(cp.mesh.control_points == vis.mesh.control_points);
+        EXPECT_TRUE(cp.mesh.vertices == vis.mesh.vertices);
+      } else {
+        // The same exact placement reached through different expressions
+        // (trimmed bounds) has different enclosures, whose midpoints are the
+        // doubles read (LazyNumbers::approx): equal up to rounding, so only
+        // the combinatorics are compared; both meshes are certified.
+        EXPECT_TRUE(certified(cp, inst.set));
+        EXPECT_TRUE(certified(vis, inst.set));
+      }
+    }
+}
+
+TEST(RbgAppendix, OnPolynomialInputVisibilityConesPlaceAsConePairsExact) {
+  expect_visibility_is_conepair_on_polynomial_input<ExactBackend>();
+}
+
+TEST(RbgAppendix, OnPolynomialInputVisibilityConesPlaceAsConePairsFloat) {
+  expect_visibility_is_conepair_on_polynomial_input<FloatBackend>();
+}
+
 TEST(RbgPremise, PositivelyOrientedNetThatWindsOverItselfIsRefused) {
   // A degree-2 net whose four triangles are all positively oriented but
   // whose boundary polygon crosses itself (the triangles fan around p_{1,1,0}
