@@ -204,13 +204,18 @@ class Mesher {
     exact_curves_.reserve(set_.curves.size());
     hom_curves_.resize(set_.curves.size());
     exact_forms_.resize(set_.curves.size());
+    integral_curves_.resize(set_.curves.size());
     for (std::size_t k = 0; k < set_.curves.size(); ++k) {
       const InputCurve& c = set_.curves[k];
       if (c.is_polynomial()) {
         exact_curves_.push_back(elevate_to(restrict_to(c.poles, c.t_start, c.t_end), std::size_t(degree_)));
       } else {
         hom_curves_[k] = restrict_to(elevate_to(homogeneous(c), set_.max_degree()), c.t_start, c.t_end);
-        exact_forms_[k] = unit_end_weight_form(*hom_curves_[k]);
+        // The form from integer homogeneous points (one reduction per number,
+        // not one per operation): the same rationals, a tenth of rbg/float's
+        // instructions on rational D before (issue 9).
+        integral_curves_[k] = integral(*hom_curves_[k]);
+        exact_forms_[k] = unit_end_weight_form(*integral_curves_[k]);
         exact_curves_.push_back(exact_forms_[k].p);
       }
     }
@@ -237,7 +242,7 @@ class Mesher {
       InputCurve& r = as_rounded.curves[k];
       r.weights.clear();
       if (hom_curves_[k]) {
-        roots[k].hom = integral(*hom_curves_[k]);
+        roots[k].hom = std::move(integral_curves_[k]);
         set_rational_form(roots[k], exact_forms_[k]);
         for (std::size_t i = 0; i < roots[k].w.size(); ++i) {
           r.weights.push_back(B::to_rational(roots[k].w[i]));
@@ -684,6 +689,7 @@ class Mesher {
   bool self_check_ = true;
   std::vector<Poly<Rational>> exact_curves_;  ///< per curve: the exact (element-form) control points
   std::vector<std::optional<HomogeneousCurve>> hom_curves_;  ///< rational curves: exact homogeneous restriction
+  std::vector<std::optional<IntegralHomogeneousCurve>> integral_curves_;  ///< the same, integer homogeneous (moved into step 1's roots)
   std::vector<RationalPoly<Rational>> exact_forms_;  ///< rational curves: its unit-end-weight form (points = exact_curves_)
   DomainSides sides_;
   std::vector<Piece<B>> pieces_;

@@ -220,16 +220,16 @@ double InlineRational::nearest() const {
   return nearest_double(rational());
 }
 
+std::pair<double, double> truncation_interval(const Rational& q) {
+  const double d = q.get_d();
+  if (!std::isfinite(d) || std::fabs(d) > 1e300) return CGAL::to_interval(q);
+  const int s = sgn(q);
+  if (s == 0) return {0.0, 0.0};
+  return s > 0 ? std::make_pair(d, std::nextafter(d, HUGE_VAL)) : std::make_pair(std::nextafter(d, -HUGE_VAL), d);
+}
+
 std::pair<double, double> InlineRational::interval() const {
-  if (big_) {
-    // mpq_get_d truncates toward zero: the value lies between that double and
-    // its neighbour away from zero (CGAL's MPFR rounding outside the range).
-    const double d = big_->get_d();
-    if (!std::isfinite(d) || std::fabs(d) > 1e300) return CGAL::to_interval(*big_);
-    const int s = sgn(*big_);
-    if (s == 0) return {0.0, 0.0};
-    return s > 0 ? std::make_pair(d, std::nextafter(d, HUGE_VAL)) : std::make_pair(std::nextafter(d, -HUGE_VAL), d);
-  }
+  if (big_) return truncation_interval(*big_);
   if (n_ == 0) return {0.0, 0.0};
   const double a = double(n_), b = double(d_);
   const double q = a / b;

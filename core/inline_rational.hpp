@@ -30,6 +30,15 @@
 
 namespace bguard {
 
+/// An enclosure [lo, hi] of q in doubles, consecutive doubles when q is not
+/// one: mpq_get_d truncates toward zero, so q lies between that double and
+/// its neighbour away from zero (CGAL's MPFR enclosure, about ten times the
+/// cost, only beyond 1e300). Shared by the exact backend's numbers and the
+/// input checks' interval filters. Not a point interval for a q that is a
+/// double (callers that want one test that first).
+std::pair<double, double> truncation_interval(const Rational& q);
+
+
 class InlineRational {
  public:
   using i128 = __int128;

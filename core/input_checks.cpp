@@ -8,6 +8,7 @@
 // and therefore always contain the exact ones, so certified interval answers
 // are exact answers.
 #include "core/input_checks.hpp"
+#include "core/inline_rational.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
@@ -53,6 +54,14 @@ I to_i(const Q& q) {
   if (mpz_sizeinbase(num, 2) <= 53 && den_bits <= 1000 && mpz_scan1(den, 0) == den_bits - 1) {
     const double d = mpq_get_d(q.get_mpq_t());
     return I(d, d);
+  }
+  // Not a double (a dyadic with more than 53 significant bits, or not
+  // dyadic) unless an integer with trailing zeros: the enclosure of
+  // consecutive doubles, as CGAL's, from mpq_get_d (a tenth of the cost;
+  // rational input's homogeneous points are all such products).
+  if (mpz_cmp_ui(den, 1) != 0 || mpz_scan1(num, 0) == 0) {
+    const auto p = truncation_interval(q);
+    return I(p.first, p.second);
   }
   const auto p = CGAL::to_interval(q);
   return I(p.first, p.second);
@@ -589,7 +598,9 @@ CurveData curve_data(const InputCurve& in) {
     }
     c.hxy = full ? xy : restrict_to(xy, in.t_start, in.t_end);
     c.hw = full ? w : restrict_to(w, in.t_start, in.t_end);
-    c.e = euclid(c.hxy, c.hw);
+    // Unrestricted, the Euclidean points are the poles ((w p) / w, without
+    // the divisions: a third of this function on rational input).
+    c.e = full ? Poly<Q>(in.poles) : euclid(c.hxy, c.hw);
   }
   return c;
 }

@@ -63,29 +63,44 @@ double nearest_double(const Rational& q, bool* exact) {
 double nearest_double(const mpz_class& num, const mpz_class& den) {
   const int s = sgn(num) * sgn(den);
   if (s == 0) return 0.0;
-  mpz_class a = abs(num);
-  const mpz_class b = abs(den);
+  // Scratch numbers kept per thread: the float backend rounds every
+  // rational piece's unit-end-weight fractions through here, and fresh
+  // temporaries (copies, shifts) were a tenth of rbg/float's instructions on
+  // rational D in allocation and reallocation (issue 9).
+  thread_local mpz_class a, b, sn, sd, m, r;
+  mpz_abs(a.get_mpz_t(), num.get_mpz_t());
+  mpz_abs(b.get_mpz_t(), den.get_mpz_t());
   // E = floor(log2(a / b)): 2^E <= a/b < 2^(E+1).
   long e = long(mpz_sizeinbase(a.get_mpz_t(), 2)) - long(mpz_sizeinbase(b.get_mpz_t(), 2));
   {
-    mpz_class lhs = a, rhs = b;
-    if (e >= 0) rhs <<= e; else lhs <<= -e;
-    if (lhs < rhs) --e;
+    int c;
+    if (e >= 0) {
+      mpz_mul_2exp(sd.get_mpz_t(), b.get_mpz_t(), mp_bitcnt_t(e));
+      c = mpz_cmp(a.get_mpz_t(), sd.get_mpz_t());
+    } else {
+      mpz_mul_2exp(sn.get_mpz_t(), a.get_mpz_t(), mp_bitcnt_t(-e));
+      c = mpz_cmp(sn.get_mpz_t(), b.get_mpz_t());
+    }
+    if (c < 0) --e;
   }
   if (e > 1023) return s * std::numeric_limits<double>::infinity();
   // Scale so that the integer part is the 53-bit significand (normal range)
   // or the multiple of 2^-1074 (subnormal range), then round the remainder.
   const long k = e >= -1022 ? 52 - e : 1074;
-  mpz_class sn = a, sd = b;
-  if (k >= 0) sn <<= k; else sd <<= -k;
-  mpz_class m, r;
+  if (k >= 0) {
+    mpz_mul_2exp(sn.get_mpz_t(), a.get_mpz_t(), mp_bitcnt_t(k));
+    mpz_set(sd.get_mpz_t(), b.get_mpz_t());
+  } else {
+    mpz_set(sn.get_mpz_t(), a.get_mpz_t());
+    mpz_mul_2exp(sd.get_mpz_t(), b.get_mpz_t(), mp_bitcnt_t(-k));
+  }
   mpz_fdiv_qr(m.get_mpz_t(), r.get_mpz_t(), sn.get_mpz_t(), sd.get_mpz_t());
-  r <<= 1;
-  const int c = cmp(r, sd);
-  if (c > 0 || (c == 0 && mpz_odd_p(m.get_mpz_t()))) m += 1;
+  mpz_mul_2exp(r.get_mpz_t(), r.get_mpz_t(), 1);
+  const int c = mpz_cmp(r.get_mpz_t(), sd.get_mpz_t());
+  if (c > 0 || (c == 0 && mpz_odd_p(m.get_mpz_t()))) mpz_add_ui(m.get_mpz_t(), m.get_mpz_t(), 1);
   // m <= 2^53 is a double; the scaling is exact (or overflows to inf when
   // rounding carried 2^1024 - 2^970 and more up to 2^1024).
-  return s * std::ldexp(m.get_d(), int(-k));
+  return s * std::ldexp(mpz_get_d(m.get_mpz_t()), int(-k));
 }
 
 std::string double_to_string(double v) {
