@@ -163,20 +163,41 @@ namespace bguard {
 Rational simplest_between(const Rational& lo, const Rational& hi) {
   if (lo < 0 && hi > 0) return Rational(0);
   if (hi <= 0) return Rational(-simplest_between(Rational(-hi), Rational(-lo)));
-  // 0 <= lo < hi.
-  mpz_class fl;
-  mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
-  const Rational next(fl + 1);
-  if (next < hi) return next;  // an integer strictly inside
-  // lo, hi in [fl, fl + 1]: x = fl + 1/y with y strictly between 1/(hi - fl) and 1/(lo - fl).
-  const Rational a = lo - Rational(fl), b = hi - Rational(fl);
-  if (a == 0) {  // y > 1/b: the smallest integer above 1/b
-    const Rational inv = 1 / b;
-    mpz_class y;
-    mpz_fdiv_q(y.get_mpz_t(), inv.get_num_mpz_t(), inv.get_den_mpz_t());
-    return Rational(fl) + Rational(1) / Rational(y + 1);
+  // 0 <= lo < hi. The continued fraction of the answer, term by term, on
+  // numerators and denominators (integers, nothing reduced): with fl =
+  // floor(lo), either the integer fl + 1 lies strictly inside, or x =
+  // fl + 1/y with y strictly between 1/(hi - fl) and 1/(lo - fl) (y the
+  // smallest integer above 1/(hi - fl) when lo = fl). The convergents'
+  // recurrence gives the answer reduced (convergents are coprime). The same
+  // recursion on mpq numbers reduced every intermediate fraction: a tenth of
+  // rbg/exact's instructions on rational D (issue 9).
+  mpz_class ln = lo.get_num(), ld = lo.get_den(), hn = hi.get_num(), hd = hi.get_den();
+  mpz_class h1 = 1, h2 = 0, k1 = 0, k2 = 1, fl, t;  // convergents h/k: (h1, k1) the latest
+  auto push = [&](const mpz_class& a) {
+    t = a * h1 + h2, h2 = h1, h1 = t;
+    t = a * k1 + k2, k2 = k1, k1 = t;
+  };
+  for (;;) {
+    mpz_fdiv_q(fl.get_mpz_t(), ln.get_mpz_t(), ld.get_mpz_t());
+    mpz_class next = fl + 1;
+    if (next * hd < hn) {  // fl + 1 < hi
+      push(next);
+      break;
+    }
+    push(fl);
+    mpz_class a = ln - fl * ld, b = hn - fl * hd;  // lo - fl = a / ld, hi - fl = b / hd
+    if (sgn(a) == 0) {
+      mpz_fdiv_q(t.get_mpz_t(), hd.get_mpz_t(), b.get_mpz_t());  // floor(1 / (hi - fl))
+      push(mpz_class(t + 1));
+      break;
+    }
+    // Next: lo' = 1 / (hi - fl) = hd / b, hi' = 1 / (lo - fl) = ld / a.
+    ln = std::move(hd);
+    hn = std::move(ld);
+    ld = std::move(b);
+    hd = std::move(a);
   }
-  return Rational(fl) + 1 / simplest_between(Rational(1 / b), Rational(1 / a));
+  return Rational(h1, k1);
 }
 Rational binomial(int n, int k) {
   mpz_class r;

@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/rational.hpp"
 #include "core/rational_bezier.hpp"
@@ -147,3 +149,70 @@ TEST(RationalBezier, IntegralHomogeneousFormBisectsAsTheRationalOne) {
     }
   }
 }
+
+namespace bguard {
+namespace {
+// The definition of simplest_between() as first written (the recursion on
+// reduced rationals), the reference for the integer continued fraction.
+Rational simplest_between_reference(const Rational& lo, const Rational& hi) {
+  if (lo < 0 && hi > 0) return Rational(0);
+  if (hi <= 0) return Rational(-simplest_between_reference(Rational(-hi), Rational(-lo)));
+  mpz_class fl;
+  mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
+  const Rational next(fl + 1);
+  if (next < hi) return next;
+  const Rational a = lo - Rational(fl), b = hi - Rational(fl);
+  if (a == 0) {
+    const Rational inv = 1 / b;
+    mpz_class y;
+    mpz_fdiv_q(y.get_mpz_t(), inv.get_num_mpz_t(), inv.get_den_mpz_t());
+    return Rational(fl) + Rational(1) / Rational(y + 1);
+  }
+  return Rational(fl) + 1 / simplest_between_reference(Rational(1 / b), Rational(1 / a));
+}
+
+// Brute force for small denominators: the smallest denominator with an
+// integer numerator strictly inside, the numerator of least magnitude.
+Rational simplest_by_search(const Rational& lo, const Rational& hi) {
+  for (long q = 1;; ++q) {
+    mpz_class n;
+    mpz_fdiv_q(n.get_mpz_t(), mpz_class(lo.get_num() * q).get_mpz_t(), lo.get_den_mpz_t());
+    std::vector<Rational> inside;
+    for (mpz_class k = n; Rational(k, q) <= hi + 1; ++k)
+      if (Rational(k, q) > lo && Rational(k, q) < hi) inside.push_back(Rational(k) / q);
+    if (!inside.empty())
+      return *std::min_element(inside.begin(), inside.end(),
+                               [](const Rational& a, const Rational& b) { return abs(a) < abs(b); });
+  }
+}
+}  // namespace
+
+TEST(Rational, SimplestBetweenIsTheReferenceRecursionAndTheSearch) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-3, 3);
+  std::vector<Rational> vals{Rational(0), Rational(1), Rational(-1), Rational(1, 3), Rational(-2, 7), Rational(5, 2),
+                             Rational(7, 5), Rational(22, 7), Rational(355, 113)};
+  for (int i = 0; i < 60; ++i) vals.push_back(rational_from_double(u(rng)));
+  for (int i = 0; i < 30; ++i) vals.push_back(rational_from_double(u(rng) * 1e-12 + 0.5));  // close pairs
+  for (int i = 0; i < 20; ++i) vals.push_back(Rational(long(rng() % 2000) - 1000, long(rng() % 97) + 1));
+  std::size_t checked = 0, searched = 0;
+  for (const Rational& x : vals)
+    for (const Rational& y : vals) {
+      if (!(x < y)) continue;
+      const Rational got = simplest_between(x, y);
+      ASSERT_EQ(got, simplest_between_reference(x, y)) << x << " .. " << y;
+      ASSERT_TRUE(x < got && got < y);
+      mpz_class g;
+      mpz_gcd(g.get_mpz_t(), got.get_num_mpz_t(), got.get_den_mpz_t());
+      ASSERT_EQ(g, 1);  // canonical: the convergents are coprime
+      ASSERT_GT(got.get_den(), 0);
+      if (y - x > Rational(1, 50) && x.get_den() < 200 && y.get_den() < 200) {
+        ASSERT_EQ(got, simplest_by_search(x, y)) << x << " .. " << y;
+        ++searched;
+      }
+      ++checked;
+    }
+  EXPECT_GT(checked, 6000u);
+  EXPECT_GT(searched, 50u);
+}
+}  // namespace bguard
