@@ -683,6 +683,15 @@ Vec2<typename B::FT> entry_point(const std::vector<HalfPlane<typename B::FT>>& h
 template <Backend B>
 bool segments_meet(const Vec2<typename B::FT>& a, const Vec2<typename B::FT>& b, const Vec2<typename B::FT>& c,
                    const Vec2<typename B::FT>& d) {
+  // Boxes strictly apart on an axis: no common point, without the four
+  // orientations (most boundary edge pairs of a net are apart; the float
+  // backend checks every net's boundary).
+  auto apart = [](const auto& p0, const auto& p1, const auto& q0, const auto& q1) {
+    const bool p_ord = B::compare(p0, p1) <= 0, q_ord = B::compare(q0, q1) <= 0;
+    const auto &p_lo = p_ord ? p0 : p1, &p_hi = p_ord ? p1 : p0, &q_lo = q_ord ? q0 : q1, &q_hi = q_ord ? q1 : q0;
+    return B::compare(p_hi, q_lo) < 0 || B::compare(q_hi, p_lo) < 0;
+  };
+  if (apart(a.x, b.x, c.x, d.x) || apart(a.y, b.y, c.y, d.y)) return false;
   const int o1 = B::orientation(a, b, c), o2 = B::orientation(a, b, d);
   const int o3 = B::orientation(c, d, a), o4 = B::orientation(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;

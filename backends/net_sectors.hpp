@@ -19,7 +19,10 @@ namespace bguard {
 template <Backend B>
 bool satisfies_prop39(const Vec2<typename B::FT>* net, int n) {
   using V = Vec2<typename B::FT>;
-  std::vector<V> v0, v1, all;
+  std::vector<V> v0, v1;
+  const std::size_t m = std::size_t(n) * std::size_t(n + 1) / 2;
+  v0.reserve(m);
+  v1.reserve(m);
   for (int i = 1; i <= n; ++i)
     for (int j = 0; j <= n - i; ++j) {
       const V& p = net[bernstein_index(n, i, j)];
@@ -29,9 +32,12 @@ bool satisfies_prop39(const Vec2<typename B::FT>* net, int n) {
   const auto c0 = vector_cone<B>(v0.begin(), v0.end());
   const auto c1 = vector_cone<B>(v1.begin(), v1.end());
   if (!c0 || !c1) return false;
-  all = v0;
-  all.insert(all.end(), v1.begin(), v1.end());
-  if (!vector_cone<B>(all.begin(), all.end())) return false;
+  // All vectors in one open half-plane iff the four extremes are: each
+  // vector lies between its cone's two extremes (an angle < pi), so it is a
+  // positive combination of them (the same answer as the cone of all 2m
+  // vectors, in 4 steps instead of 2m; step 5 checks every float element).
+  const V ext[4] = {c0->first, c0->second, c1->first, c1->second};
+  if (!vector_cone<B>(ext, ext + 4)) return false;
   return B::sign_cross(c0->second, c1->first) > 0;
 }
 

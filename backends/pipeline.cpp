@@ -1,6 +1,8 @@
 #include "backends/pipeline.hpp"
 
+#include <bit>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -648,17 +650,20 @@ class Mesher {
         nb = sgn(v) == 0 ? 0 : mpz_sizeinbase(v.get_num_mpz_t(), 2);
         db = mpz_sizeinbase(v.get_den_mpz_t(), 2);
       } else {
-        // v = m 2^e with m odd: |m| has nb bits, the denominator 2^-e (e < 0) has 1 - e bits.
+        // v = m 2^e with m odd: |m| has nb bits, the denominator 2^-e (e < 0)
+        // has 1 - e bits. Read from the IEEE fields (frexp/ldexp calls were a
+        // tenth of rbg/float's pipeline on rational C).
         if (v == 0 || !std::isfinite(v)) {
           nb = 0, db = 1;
         } else {
-          int e;
-          double m = std::frexp(std::fabs(v), &e);  // v = m 2^e, m in [1/2, 1)
-          long long mi = static_cast<long long>(std::ldexp(m, 53));
-          e -= 53;
-          const int tz = __builtin_ctzll(static_cast<unsigned long long>(mi));  // mi > 0: strip its trailing zeros at once
+          const auto bits = std::bit_cast<std::uint64_t>(v);
+          const int field = int((bits >> 52) & 0x7ff);
+          std::uint64_t mi = bits & ((std::uint64_t(1) << 52) - 1);
+          long e = -1074;  // subnormal: mi 2^-1074
+          if (field != 0) mi |= std::uint64_t(1) << 52, e = long(field) - 1075;
+          const int tz = std::countr_zero(mi);  // mi > 0: strip its trailing zeros at once
           mi >>= tz, e += tz;
-          nb = std::size_t(64 - __builtin_clzll(static_cast<unsigned long long>(mi))) + (e > 0 ? std::size_t(e) : 0);
+          nb = std::size_t(std::bit_width(mi)) + (e > 0 ? std::size_t(e) : 0);
           db = e < 0 ? std::size_t(1 - e) : 1;
         }
       }
