@@ -57,6 +57,14 @@ std::vector<Vec2<FT>> linear_edge_sums(const Vec2<FT>& a, const Vec2<FT>& b, int
   pts.push_back(a);
   const FT fn(n);
   for (int t = 1; t < n; ++t) {
+    if constexpr (std::is_same_v<FT, InlineRational>) {  // one reduction per coordinate (small_combination)
+      const unsigned long w[2] = {static_cast<unsigned long>(n - t), static_cast<unsigned long>(t)};
+      const InlineRational* xs[2] = {&a.x, &b.x};
+      const InlineRational* ys[2] = {&a.y, &b.y};
+      pts.push_back({FT::small_combination(xs, w, 2, static_cast<unsigned long>(n)),
+                     FT::small_combination(ys, w, 2, static_cast<unsigned long>(n))});
+      continue;
+    }
     const FT s(n - t), u(t);
     pts.push_back({FT(FT(s * a.x + u * b.x) / fn), FT(FT(s * a.y + u * b.y) / fn)});
   }
@@ -68,6 +76,15 @@ void straight_element_interior_sums(const Vec2<FT>& a, const Vec2<FT>& b, const 
   const FT fn(n);
   for (int i = 1; i < n; ++i)
     for (int j = 1; i + j < n; ++j) {
+      if constexpr (std::is_same_v<FT, InlineRational>) {  // one reduction per coordinate (small_combination)
+        const unsigned long w[3] = {static_cast<unsigned long>(n - i - j), static_cast<unsigned long>(i),
+                                    static_cast<unsigned long>(j)};
+        const InlineRational* xs[3] = {&a.x, &b.x, &c.x};
+        const InlineRational* ys[3] = {&a.y, &b.y, &c.y};
+        net[bernstein_index(n, n - i - j, i)] = {FT::small_combination(xs, w, 3, static_cast<unsigned long>(n)),
+                                                 FT::small_combination(ys, w, 3, static_cast<unsigned long>(n))};
+        continue;
+      }
       const FT k(n - i - j), fi(i), fj(j);
       net[bernstein_index(n, n - i - j, i)] = {FT(FT(k * a.x + fi * b.x + fj * c.x) / fn),
                                                FT(FT(k * a.y + fi * b.y + fj * c.y) / fn)};

@@ -295,6 +295,42 @@ namespace {
 i128 floor_of(i128 n, i128 d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
 }  // namespace
 
+InlineRational InlineRational::small_combination(const InlineRational* const* q, const unsigned long* c, int k,
+                                                 unsigned long m) {
+  // Inline: the sum over the least common denominator L, then one reduction
+  // of N / (m L). Any overflow (or a GMP operand) takes the operator chain.
+  bool inline_ok = m < (1ul << 62);
+  i128 lcm = 1;
+  for (int t = 0; inline_ok && t < k; ++t) {
+    if (q[t]->big_ || c[t] >= (1ul << 62)) {
+      inline_ok = false;
+      break;
+    }
+    const i128 d = q[t]->d_;
+    if (d == lcm || d == 1) continue;
+    const i128 g = i128(gcd(u128(lcm), u128(d)));
+    inline_ok = mul_fits(div_exact(lcm, g), d, lcm);
+  }
+  i128 num = 0;
+  for (int t = 0; inline_ok && t < k; ++t) {
+    i128 a, b;
+    inline_ok = mul_fits(q[t]->n_, div_exact(lcm, q[t]->d_), a) && mul_fits(a, i128(c[t]), b) && fits(num + b);
+    if (inline_ok) num += b;
+  }
+  i128 den;
+  if (inline_ok && mul_fits(lcm, i128(m), den)) {
+    InlineRational r;
+    if (num == 0) return r;
+    const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
+    r.n_ = div_exact(num, g);
+    r.d_ = div_exact(den, g);
+    return r;
+  }
+  InlineRational sum = 0;
+  for (int t = 0; t < k; ++t) sum = sum + InlineRational(c[t]) * *q[t];
+  return sum / InlineRational(m);
+}
+
 InlineRational InlineRational::simplest_between(const InlineRational& lo, const InlineRational& hi) {
   // The continued-fraction recursion of core/rational.cpp's
   // simplest_between() (the same, unique result), in inline numbers while

@@ -170,6 +170,15 @@ class InlineRational {
   static constexpr i128 kLimit = i128(1) << 126;
 
   static u128 gcd(u128 a, u128 b);
+  /// (c[0] q[0] + ... + c[k-1] q[k-1]) / m for small non-negative integer
+  /// weights c and a divisor m > 0: the uniform points of straight edges and
+  /// elements (BG Sec. 3.3.2, (k a + i b + j c) / n). The same canonical value
+  /// as the chain of sums, products and the quotient, but inline operands
+  /// share one common denominator and the result takes one gcd, where the
+  /// chain takes a gcd and several 128-bit divisions per operation (callgrind:
+  /// most of step 5 on exact C and D 1,000).
+  static InlineRational small_combination(const InlineRational* const* q, const unsigned long* c, int k,
+                                          unsigned long m);
   /// The rational with the smallest denominator strictly between lo < hi
   /// (core/rational.hpp simplest_between(), the same value).
   static InlineRational simplest_between(const InlineRational& lo, const InlineRational& hi);
@@ -197,6 +206,20 @@ class InlineRational {
   static InlineRational from_mpq(mpq_srcptr q);
 
   static bool fits(i128 v) { return v < kLimit && v > -kLimit; }
+  /// v / g for a divisor g > 0 of v. Most divisors here are 1 (coprime
+  /// operands) or powers of two (dyadic denominators): those need no
+  /// 128-bit division (a libgcc __divti3 call, 6.5 % of exact D 1,000's
+  /// pipeline in callgrind). The quotient is exact, so an arithmetic shift
+  /// gives it for either sign.
+  static i128 div_exact(i128 v, i128 g) {
+    if (g == 1) return v;
+    if ((g & (g - 1)) == 0) {
+      const auto lo = static_cast<std::uint64_t>(g);
+      return v >> (lo ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(g >> 64)));
+    }
+    if (v == std::int64_t(v) && g == std::int64_t(g)) return std::int64_t(v) / std::int64_t(g);
+    return v / g;
+  }
   static bool mul_fits(i128 a, i128 b, i128& out) { return !__builtin_mul_overflow(a, b, &out) && fits(out); }
   static i128 iabs(i128 v) { return v < 0 ? -v : v; }
 
@@ -213,8 +236,8 @@ class InlineRational {
         return true;
       }
       const i128 g = i128(gcd(u128(iabs(t)), u128(d1)));
-      r.n_ = t / g;
-      r.d_ = d1 / g;
+      r.n_ = div_exact(t, g);
+      r.d_ = div_exact(d1, g);
       return true;
     }
     if (d1 == 1 || d2 == 1) {  // an integer plus a fraction: already reduced
@@ -226,7 +249,7 @@ class InlineRational {
       return true;
     }
     const i128 g = i128(gcd(u128(d1), u128(d2)));
-    const i128 e1 = d1 / g, e2 = d2 / g;
+    const i128 e1 = div_exact(d1, g), e2 = div_exact(d2, g);
     i128 a, b, dd;
     if (!mul_fits(n1, e2, a) || !mul_fits(n2, e1, b) || !fits(a + b)) return false;
     const i128 t = a + b;
@@ -236,8 +259,8 @@ class InlineRational {
       return true;
     }
     const i128 g2 = g == 1 ? 1 : i128(gcd(u128(iabs(t)), u128(g)));
-    if (!mul_fits(e1, d2 / g2, dd)) return false;
-    r.n_ = t / g2;
+    if (!mul_fits(e1, div_exact(d2, g2), dd)) return false;
+    r.n_ = div_exact(t, g2);
     r.d_ = dd;
     return true;
   }
@@ -251,7 +274,8 @@ class InlineRational {
     const i128 g1 = d2 == 1 ? 1 : i128(gcd(u128(iabs(n1)), u128(d2)));
     const i128 g2 = d1 == 1 ? 1 : i128(gcd(u128(iabs(n2)), u128(d1)));
     i128 n, d;
-    if (!mul_fits(n1 / g1, n2 / g2, n) || !mul_fits(d1 / g2, d2 / g1, d)) return false;
+    if (!mul_fits(div_exact(n1, g1), div_exact(n2, g2), n) || !mul_fits(div_exact(d1, g2), div_exact(d2, g1), d))
+      return false;
     r.n_ = n;
     r.d_ = d;
     return true;

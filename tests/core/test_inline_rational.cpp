@@ -72,6 +72,39 @@ TEST(InlineRational, ArithmeticMatchesGmpExactly) {
   EXPECT_GT(heap_results, 1000u);
 }
 
+TEST(InlineRational, SmallCombinationIsTheExactWeightedQuotient) {
+  // (c0 x + c1 y + c2 z) / m with the straight elements' weights (degree up
+  // to 7): the identical canonical value as GMP, inline, across the 2^126
+  // boundary (overflow takes the operator chain) and with heap operands.
+  std::mt19937_64 rng(11);
+  const auto vals = sample_values(rng, 60);
+  std::size_t inline_results = 0, heap_results = 0;
+  for (std::size_t s = 0; s + 2 < vals.size(); ++s)
+    for (unsigned long m = 1; m <= 7; ++m)
+      for (unsigned long i = 0; i <= m; ++i) {
+        const unsigned long c[3] = {m - i, i, (s + i) % 3};
+        const InlineRational x(vals[s]), y(vals[s + 1]), z(vals[(s * 7 + i) % vals.size()]);
+        const InlineRational* q[3] = {&x, &y, &z};
+        const Rational want = Rational(Rational(c[0] * vals[s]) + Rational(c[1] * vals[s + 1]) +
+                                       Rational(c[2] * z.rational())) / Rational(long(m));
+        for (int k = 2; k <= 3; ++k) {
+          const InlineRational got = InlineRational::small_combination(q, c, k, m);
+          const Rational w = k == 3 ? want : Rational(Rational(c[0] * vals[s] + c[1] * vals[s + 1]) / Rational(long(m)));
+          ASSERT_EQ(got.rational(), w) << vals[s] << ", " << vals[s + 1] << ", k " << k << ", m " << m << ", i " << i;
+          ASSERT_EQ(got.is_inline(), InlineRational(w).is_inline());
+          (got.is_inline() ? inline_results : heap_results) += 1;
+        }
+      }
+  EXPECT_GT(inline_results, 100u);
+  EXPECT_GT(heap_results, 100u);
+  // Exact values: the uniform points of [1/4, 3/8] for n = 3, and 0.
+  const InlineRational a(Rational(1, 4)), b(Rational(3, 8));
+  const InlineRational* ab[2] = {&a, &b};
+  const unsigned long w1[2] = {2, 1}, w0[2] = {0, 0};
+  EXPECT_EQ(InlineRational::small_combination(ab, w1, 2, 3).rational(), Rational(7, 24));
+  EXPECT_EQ(InlineRational::small_combination(ab, w0, 2, 3).rational(), Rational(0));
+}
+
 TEST(InlineRational, ValuesComeBackInlineWhenTheyFitAgain) {
   mpz_class big = 1;
   mpz_mul_2exp(big.get_mpz_t(), big.get_mpz_t(), 200);
