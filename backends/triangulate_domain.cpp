@@ -34,8 +34,17 @@ template <> struct KernelOf<FloatBackend> {
 };
 template <> struct KernelOf<ExactBackend> {
   using K = CGAL::Exact_predicates_exact_constructions_kernel;
-  static K::FT ft(const Rational& q) { return K::FT(K::FT::ET(q)); }
-  static K::Point_2 point(const Vec2<ExactBackend::FT>& p) { return {ft(p.x.rational()), ft(p.y.rational())}; }
+  // A coordinate that is exactly a double (all but the rectangle's corners
+  // after the short choices, issue 10) enters as that double: CGAL's lazy
+  // number keeps it as its own point interval and builds the exact value
+  // only if a predicate needs it. Through a GMP rational, the conversion was
+  // a third of the exact step 3 on D 1,000 (callgrind). Same values, so the
+  // same (exact) predicates and the same triangulation.
+  static K::FT ft(const InlineRational& q) {
+    if (double d; q.exact_double(d)) return K::FT(d);
+    return K::FT(K::FT::ET(q.rational()));
+  }
+  static K::Point_2 point(const Vec2<ExactBackend::FT>& p) { return {ft(p.x), ft(p.y)}; }
 };
 
 struct FaceInfo {
