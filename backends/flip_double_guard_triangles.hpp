@@ -16,7 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <map>
+#include <unordered_map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -59,8 +59,13 @@ std::size_t flip_double_guard_triangles(std::vector<std::array<std::size_t, 3>>&
   auto d2 = [](const Vec2<typename B::FT>& p) { return D2{to_double(p.x), to_double(p.y)}; };
   auto key = [](std::size_t a, std::size_t b) { return Key{std::min(a, b), std::max(a, b)}; };
   auto is_guard = [&](std::size_t a, std::size_t b) { return guard_edges.count(key(a, b)) != 0; };
-  // The face on the left of each directed edge a -> b.
-  std::map<Key, std::size_t> left_of;
+  // The face on the left of each directed edge a -> b (hashed: only looked
+  // up, never iterated; the ordered map was 2 % of exact D 1,000 in callgrind).
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const { return k.first * 0x9E3779B97F4A7C15ull ^ k.second; }
+  };
+  std::unordered_map<Key, std::size_t, KeyHash> left_of;
+  left_of.reserve(3 * faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (int e = 0; e < 3; ++e) left_of[{faces[f][e], faces[f][(e + 1) % 3]}] = f;
   std::size_t flips = 0;

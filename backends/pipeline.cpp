@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "backends/bisect_until_guardable.hpp"
 #include "backends/construction_bg.hpp"
@@ -606,6 +607,9 @@ class Mesher {
     const std::size_t m = triangle_point_count(degree_);
     mesh.triangles.reserve(guards_.size() + straight_.size());
     mesh.control_points.reserve((guards_.size() + straight_.size()) * m);
+    // CurveEdge's GMP members have no noexcept moves: a growing vector would
+    // copy them all (callgrind: 2 % of exact D 1,000's pipeline).
+    mesh.curve_edges.reserve(guards_.size());
     for (std::size_t g = 0; g < guards_.size(); ++g) {
       const GuardTri& gt = guards_[g];
       const Piece<B>& p = pieces_[gt.piece];
@@ -614,13 +618,12 @@ class Mesher {
       for (std::size_t k = g * m; k < (g + 1) * m; ++k) put(mesh.control_points, curved_nets_[k]);
       if (rational_)
         for (std::size_t k = g * m; k < (g + 1) * m; ++k) mesh.weights.push_back(number(curved_weights_[k]));
-      CurveEdge ce;
+      CurveEdge& ce = mesh.curve_edges.emplace_back();
       ce.triangle = std::int64_t(g);
       ce.edge = 0;
       ce.curve = std::int64_t(p.curve);
       ce.t0 = gt.side == 0 ? p.s0 : p.s1;
       ce.t1 = gt.side == 0 ? p.s1 : p.s0;
-      mesh.curve_edges.push_back(std::move(ce));
     }
     for (std::size_t s = 0; s < straight_.size(); ++s) {
       const auto& f = straight_[s];
@@ -637,7 +640,29 @@ class Mesher {
   void count_number_sizes(const Mesh<MFT>& mesh) {
     auto& n = res_.stats.numbers;
     n = {};
-    auto add = [&n](const MFT& v) {
+    auto add_bits = [&n](std::size_t nb, std::size_t db) {
+      ++n.count;
+      n.numerator_bits_total += nb, n.denominator_bits_total += db;
+      n.numerator_bits_max = std::max(n.numerator_bits_max, nb);
+      n.denominator_bits_max = std::max(n.denominator_bits_max, db);
+    };
+    if constexpr (std::is_same_v<FT, InlineRational>) {
+      // The working nets hold the mesh's values (assemble() copied them):
+      // their sizes without GMP (mpz_sizeinbase on every mesh number was 1.3 %
+      // of exact D 1,000's pipeline in callgrind). The same numbers counted:
+      // the curved nets, the straight nets, then the weights.
+      (void)mesh;
+      const std::size_t m = triangle_point_count(degree_);
+      auto add = [&](const FT& v) { add_bits(v.numerator_bits(), v.denominator_bits()); };
+      for (std::size_t k = 0; k < guards_.size() * m; ++k) add(curved_nets_[k].x), add(curved_nets_[k].y);
+      for (std::size_t k = 0; k < straight_.size() * m; ++k) add(straight_nets_[k].x), add(straight_nets_[k].y);
+      if (rational_) {
+        for (std::size_t k = 0; k < guards_.size() * m; ++k) add(curved_weights_[k]);
+        for (std::size_t k = 0; k < straight_.size() * m; ++k) add_bits(1, 1);  // the unit weights: 1 / 1
+      }
+      return;
+    }
+    auto add = [&add_bits](const MFT& v) {
       std::size_t nb, db;
       if constexpr (std::is_same_v<MFT, Rational>) {
         nb = sgn(v) == 0 ? 0 : mpz_sizeinbase(v.get_num_mpz_t(), 2);
@@ -657,10 +682,7 @@ class Mesher {
           db = e < 0 ? std::size_t(1 - e) : 1;
         }
       }
-      ++n.count;
-      n.numerator_bits_total += nb, n.denominator_bits_total += db;
-      n.numerator_bits_max = std::max(n.numerator_bits_max, nb);
-      n.denominator_bits_max = std::max(n.denominator_bits_max, db);
+      add_bits(nb, db);
     };
     for (const auto& p : mesh.control_points) add(p.x), add(p.y);
     for (const auto& w : mesh.weights) add(w);
@@ -688,7 +710,14 @@ class Mesher {
   DomainSides sides_;
   std::vector<Piece<B>> pieces_;
   std::vector<V> vertices_;
-  std::map<V, std::size_t> vertex_index_;
+  /// Hashes a point's exact value (a lookup per guard corner in step 3: an
+  /// ordered map compared rationals, 1.5 % of exact D 1,000 in callgrind).
+  struct PointHash {
+    static std::size_t of(double v) { return std::hash<double>{}(v); }  // +0 and -0 alike, as ==
+    static std::size_t of(const InlineRational& v) { return v.hash(); }
+    std::size_t operator()(const V& p) const { return of(p.x) * 0x9E3779B97F4A7C15ull ^ of(p.y); }
+  };
+  std::unordered_map<V, std::size_t, PointHash> vertex_index_;
   std::vector<GuardTri> guards_;
   std::set<std::pair<std::size_t, std::size_t>> guard_edges_;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<V>> edge_points_;

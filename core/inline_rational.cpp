@@ -173,6 +173,15 @@ void InlineRational::assign(Rational&& q) {
   big_ = new Rational(std::move(q));
 }
 
+std::size_t InlineRational::big_hash() const noexcept {
+  InlineRational r;
+  if (get_i128(big_->get_num_mpz_t(), r.n_) && get_i128(big_->get_den_mpz_t(), r.d_)) return r.hash();  // fits after all
+  std::size_t h = std::size_t(mpz_sgn(big_->get_num_mpz_t()));
+  for (mpz_srcptr z : {big_->get_num_mpz_t(), big_->get_den_mpz_t()})
+    for (std::size_t i = 0; i < mpz_size(z); ++i) h = (h ^ std::size_t(mpz_getlimbn(z, i))) * 0x100000001B3ull;
+  return h;
+}
+
 Rational InlineRational::rational() const {
   Rational q;
   assign_to(q);
@@ -205,6 +214,24 @@ std::size_t InlineRational::bits() const {
     return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 1;  // mpz_sizeinbase(0) is 1
   };
   return std::max(width(u128(n_ < 0 ? -n_ : n_)), width(u128(d_)));
+}
+
+namespace {
+std::size_t width128(u128 m) {
+  const auto hi = static_cast<std::uint64_t>(m >> 64), lo = static_cast<std::uint64_t>(m);
+  if (hi) return 128 - std::size_t(__builtin_clzll(hi));
+  return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 0;
+}
+}  // namespace
+
+std::size_t InlineRational::numerator_bits() const {
+  if (big_) return sgn(*big_) == 0 ? 0 : mpz_sizeinbase(big_->get_num_mpz_t(), 2);
+  return width128(u128(n_ < 0 ? -n_ : n_));
+}
+
+std::size_t InlineRational::denominator_bits() const {
+  if (big_) return mpz_sizeinbase(big_->get_den_mpz_t(), 2);
+  return width128(u128(d_));
 }
 
 std::size_t InlineRational::denominator_limbs() const {

@@ -82,6 +82,9 @@ class InlineRational {
   bool is_inline() const { return big_ == nullptr; }
   /// Bits of the longer of numerator and denominator (without converting).
   std::size_t bits() const;
+  /// Bits of |numerator| (0 for 0) and of the denominator, as mpz_sizeinbase(., 2) (without converting).
+  std::size_t numerator_bits() const;
+  std::size_t denominator_bits() const;
   /// 64-bit limbs of the denominator (without converting; at most 2 inline).
   std::size_t denominator_limbs() const;
 
@@ -98,6 +101,14 @@ class InlineRational {
     const double scale = std::bit_cast<double>(std::uint64_t(1023 - e) << 52);
     out = double(static_cast<std::int64_t>(n_)) * scale;
     return true;
+  }
+  /// A hash of the value: equal values (canonical, whichever representation) hash equally.
+  std::size_t hash() const noexcept {
+    if (big_) return big_hash();
+    const auto mix = [](u128 v) {
+      return std::uint64_t(v) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(v >> 64) * 0xC2B2AE3D27D4EB4Full;
+    };
+    return std::size_t(mix(u128(n_)) ^ (mix(u128(d_)) >> 1));
   }
   /// An approximating double (display, filters); nearest() when exactness matters.
   double get_d() const;
@@ -200,6 +211,7 @@ class InlineRational {
   void assign(const Rational& q);
   void assign(Rational&& q);
   static InlineRational slow(const InlineRational& a, const InlineRational& b, char op);
+  std::size_t big_hash() const noexcept;
   /// The value as an mpq: the heap value itself, or `tmp` set to the inline one.
   mpq_srcptr mpq(mpq_ptr tmp) const;
   /// A canonical mpq as an InlineRational (inline when it fits).
@@ -211,7 +223,7 @@ class InlineRational {
   /// 128-bit division (a libgcc __divti3 call, 6.5 % of exact D 1,000's
   /// pipeline in callgrind). The quotient is exact, so an arithmetic shift
   /// gives it for either sign.
-  static i128 div_exact(i128 v, i128 g) {
+  [[gnu::always_inline]] static i128 div_exact(i128 v, i128 g) {  // GCC kept it a call otherwise
     if (g == 1) return v;
     if ((g & (g - 1)) == 0) {
       const auto lo = static_cast<std::uint64_t>(g);
