@@ -40,6 +40,18 @@ std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
   const int shift = __builtin_ctzll(a | b);
   a >>= __builtin_ctzll(a);
   b >>= __builtin_ctzll(b);
+  // The same for the odd parts: a divisor n 2^k (a uniform point's
+  // denominator over dyadic corners, straight_element.hpp) is large but its
+  // odd part n is small; Stein's loop on it would shed about a bit per step.
+  if (a > b) {
+    if ((a >> 8) > b) {
+      if ((a %= b) == 0) return b << shift;
+      a >>= __builtin_ctzll(a);
+    }
+  } else if ((b >> 8) > a) {
+    if ((b %= a) == 0) return a << shift;
+    b >>= __builtin_ctzll(b);
+  }
   while (a != b) {  // both odd
     const std::uint64_t lo = a < b ? a : b;
     const std::uint64_t diff = a < b ? b - a : a - b;  // even, > 0
