@@ -336,6 +336,33 @@ i128 floor_of(i128 n, i128 d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
 
 InlineRational InlineRational::small_combination(const InlineRational* const* q, const unsigned long* c, int k,
                                                  unsigned long m) {
+  // Short operands (numerators and denominators below 2^60, weights and m
+  // below 16; the common case after the short choices): every product is
+  // below 2^124 and the sum of three below 2^126, so no overflow checks.
+  if (k <= 3 && m < 16) {
+    constexpr i128 lim = i128(1) << 60;
+    bool short_ok = true;
+    i128 l = 1;
+    for (int t = 0; short_ok && t < k; ++t) {
+      const InlineRational& v = *q[t];
+      short_ok = !v.big_ && c[t] < 16 && v.n_ < lim && v.n_ > -lim && v.d_ < lim;
+      if (short_ok && v.d_ != l && v.d_ != 1) {
+        l = div_exact(l, i128(gcd(u128(l), u128(v.d_)))) * v.d_;  // < 2^120
+        short_ok = l < lim;
+      }
+    }
+    if (short_ok) {
+      i128 num = 0;
+      for (int t = 0; t < k; ++t) num += q[t]->n_ * div_exact(l, q[t]->d_) * i128(c[t]);
+      InlineRational r;
+      if (num == 0) return r;
+      const i128 den = l * i128(m);
+      const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
+      r.n_ = div_exact(num, g);
+      r.d_ = div_exact(den, g);
+      return r;
+    }
+  }
   // Inline: the sum over the least common denominator L, then one reduction
   // of N / (m L). Any overflow (or a GMP operand) takes the operator chain.
   bool inline_ok = m < (1ul << 62);
