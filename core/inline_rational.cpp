@@ -40,6 +40,18 @@ std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
   const int shift = __builtin_ctzll(a | b);
   a >>= __builtin_ctzll(a);
   b >>= __builtin_ctzll(b);
+  // The same for the odd parts: a divisor n 2^k (a uniform point's
+  // denominator over dyadic corners, straight_element.hpp) is large but its
+  // odd part n is small; Stein's loop on it would shed about a bit per step.
+  if (a > b) {
+    if ((a >> 8) > b) {
+      if ((a %= b) == 0) return b << shift;
+      a >>= __builtin_ctzll(a);
+    }
+  } else if ((b >> 8) > a) {
+    if ((b %= a) == 0) return a << shift;
+    b >>= __builtin_ctzll(b);
+  }
   while (a != b) {  // both odd
     const std::uint64_t lo = a < b ? a : b;
     const std::uint64_t diff = a < b ? b - a : a - b;  // even, > 0
@@ -173,6 +185,15 @@ void InlineRational::assign(Rational&& q) {
   big_ = new Rational(std::move(q));
 }
 
+std::size_t InlineRational::big_hash() const noexcept {
+  InlineRational r;
+  if (get_i128(big_->get_num_mpz_t(), r.n_) && get_i128(big_->get_den_mpz_t(), r.d_)) return r.hash();  // fits after all
+  std::size_t h = std::size_t(mpz_sgn(big_->get_num_mpz_t()));
+  for (mpz_srcptr z : {big_->get_num_mpz_t(), big_->get_den_mpz_t()})
+    for (std::size_t i = 0; i < mpz_size(z); ++i) h = (h ^ std::size_t(mpz_getlimbn(z, i))) * 0x100000001B3ull;
+  return h;
+}
+
 Rational InlineRational::rational() const {
   Rational q;
   assign_to(q);
@@ -205,6 +226,24 @@ std::size_t InlineRational::bits() const {
     return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 1;  // mpz_sizeinbase(0) is 1
   };
   return std::max(width(u128(n_ < 0 ? -n_ : n_)), width(u128(d_)));
+}
+
+namespace {
+std::size_t width128(u128 m) {
+  const auto hi = static_cast<std::uint64_t>(m >> 64), lo = static_cast<std::uint64_t>(m);
+  if (hi) return 128 - std::size_t(__builtin_clzll(hi));
+  return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 0;
+}
+}  // namespace
+
+std::size_t InlineRational::numerator_bits() const {
+  if (big_) return sgn(*big_) == 0 ? 0 : mpz_sizeinbase(big_->get_num_mpz_t(), 2);
+  return width128(u128(n_ < 0 ? -n_ : n_));
+}
+
+std::size_t InlineRational::denominator_bits() const {
+  if (big_) return mpz_sizeinbase(big_->get_den_mpz_t(), 2);
+  return width128(u128(d_));
 }
 
 std::size_t InlineRational::denominator_limbs() const {
@@ -294,6 +333,69 @@ namespace {
 /// floor(q) of an inline value, as an inline integer.
 i128 floor_of(i128 n, i128 d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
 }  // namespace
+
+InlineRational InlineRational::small_combination(const InlineRational* const* q, const unsigned long* c, int k,
+                                                 unsigned long m) {
+  // Short operands (numerators and denominators below 2^60, weights and m
+  // below 16; the common case after the short choices): every product is
+  // below 2^124 and the sum of three below 2^126, so no overflow checks.
+  if (k <= 3 && m < 16) {
+    constexpr i128 lim = i128(1) << 60;
+    bool short_ok = true;
+    i128 l = 1;
+    for (int t = 0; short_ok && t < k; ++t) {
+      const InlineRational& v = *q[t];
+      short_ok = !v.big_ && c[t] < 16 && v.n_ < lim && v.n_ > -lim && v.d_ < lim;
+      if (short_ok && v.d_ != l && v.d_ != 1) {
+        l = div_exact(l, i128(gcd(u128(l), u128(v.d_)))) * v.d_;  // < 2^120
+        short_ok = l < lim;
+      }
+    }
+    if (short_ok) {
+      i128 num = 0;
+      for (int t = 0; t < k; ++t) num += q[t]->n_ * div_exact(l, q[t]->d_) * i128(c[t]);
+      InlineRational r;
+      if (num == 0) return r;
+      const i128 den = l * i128(m);
+      const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
+      r.n_ = div_exact(num, g);
+      r.d_ = div_exact(den, g);
+      return r;
+    }
+  }
+  // Inline: the sum over the least common denominator L, then one reduction
+  // of N / (m L). Any overflow (or a GMP operand) takes the operator chain.
+  bool inline_ok = m < (1ul << 62);
+  i128 lcm = 1;
+  for (int t = 0; inline_ok && t < k; ++t) {
+    if (q[t]->big_ || c[t] >= (1ul << 62)) {
+      inline_ok = false;
+      break;
+    }
+    const i128 d = q[t]->d_;
+    if (d == lcm || d == 1) continue;
+    const i128 g = i128(gcd(u128(lcm), u128(d)));
+    inline_ok = mul_fits(div_exact(lcm, g), d, lcm);
+  }
+  i128 num = 0;
+  for (int t = 0; inline_ok && t < k; ++t) {
+    i128 a, b;
+    inline_ok = mul_fits(q[t]->n_, div_exact(lcm, q[t]->d_), a) && mul_fits(a, i128(c[t]), b) && fits(num + b);
+    if (inline_ok) num += b;
+  }
+  i128 den;
+  if (inline_ok && mul_fits(lcm, i128(m), den)) {
+    InlineRational r;
+    if (num == 0) return r;
+    const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
+    r.n_ = div_exact(num, g);
+    r.d_ = div_exact(den, g);
+    return r;
+  }
+  InlineRational sum = 0;
+  for (int t = 0; t < k; ++t) sum = sum + InlineRational(c[t]) * *q[t];
+  return sum / InlineRational(m);
+}
 
 InlineRational InlineRational::simplest_between(const InlineRational& lo, const InlineRational& hi) {
   // The continued-fraction recursion of core/rational.cpp's
