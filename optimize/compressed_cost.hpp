@@ -6,6 +6,10 @@
 // (2K x m, m <= 20 variables for a cubic) become m + 1 rows: with A = QR
 // (Householder), the first m residuals are (Q^T r)_1..m with Jacobian R, and
 // one more residual is the norm of the rest of Q^T r, with a zero derivative.
+// Both come from one Eigen HouseholderQR of [A | r] (2K x (m + 1)): its
+// first m reflections are A's, applied to r as well, so R's last column is
+// (Q^T r)_1..m above the diagonal, and the last reflection folds the rest of
+// Q^T r into the diagonal entry, |R_{m,m}| = |(Q^T r)_{m+1..2K}|.
 // Then the cost 1/2 |r|^2, the gradient A^T r = R^T (Q^T r)_1..m, the
 // Gauss-Newton matrix A^T A = R^T R, and so the column norms (Jacobi scaling
 // and preconditioner) and the LM model's decrease are those of the
@@ -28,46 +32,6 @@
 namespace bguard::opt {
 
 using ElementAutoDiffCost = ceres::DynamicAutoDiffCostFunction<ElementEnergy, 4>;
-
-/// Householder QR in place: A (m x n, row-major, row stride lda, m >= n)
-/// becomes R in its upper n x n triangle (below it: unspecified), and r (m
-/// entries) becomes Q^T r. Row-major so that the inner loops (v^T A and the
-/// rank-1 update, over the columns of a row) are independent per column and
-/// vectorise without reassociating a sum: Eigen's unblocked QR on these
-/// 52 x 20 blocks was 14 % of all CPU (perf, C100), a column-major loop with
-/// a dot product per column 19 %. (This one and Eigen's took the same CPU
-/// time on C100, interleaved perf stat task-clock; it needs no copy into a
-/// column-major matrix.)
-inline void householder_reduce(double* A, int m, int n, int lda, double* r) {
-  thread_local std::vector<double> w;
-  w.resize(std::size_t(n));
-  for (int j = 0; j < n; ++j) {
-    auto at = [&](int i, int k) -> double& { return A[std::size_t(i) * std::size_t(lda) + std::size_t(k)]; };
-    double norm2 = 0;
-    for (int i = j; i < m; ++i) norm2 += at(i, j) * at(i, j);
-    if (norm2 == 0) continue;  // a zero column: nothing to eliminate
-    const double alpha = at(j, j) > 0 ? -std::sqrt(norm2) : std::sqrt(norm2);  // no cancellation in v_0 = a_jj - alpha
-    at(j, j) -= alpha;  // v = a_j - alpha e_j, in place in column j
-    const double tau = 2 / (-2 * alpha * at(j, j));  // |v|^2 = 2 alpha (alpha - a_jj) = -2 alpha v_0
-    std::fill(w.begin() + j + 1, w.end(), 0.0);
-    double wr = 0;
-    for (int i = j; i < m; ++i) {
-      const double vi = at(i, j);
-      const double* row = &at(i, 0);
-      for (int k = j + 1; k < n; ++k) w[std::size_t(k)] += vi * row[k];
-      wr += vi * r[i];
-    }
-    for (int k = j + 1; k < n; ++k) w[std::size_t(k)] *= tau;
-    wr *= tau;
-    for (int i = j; i < m; ++i) {
-      const double vi = at(i, j);
-      double* row = &at(i, 0);
-      for (int k = j + 1; k < n; ++k) row[k] -= w[std::size_t(k)] * vi;
-      r[i] -= wr * vi;
-    }
-    at(j, j) = alpha;
-  }
-}
 
 class CompressedElementCost : public ceres::CostFunction {
  public:
@@ -93,7 +57,6 @@ class CompressedElementCost : public ceres::CostFunction {
   bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
     thread_local std::vector<double> r, jbuf;
     thread_local std::vector<double*> jptr;
-    thread_local std::vector<double> A;
     r.resize(std::size_t(rows_));
     const std::vector<int32_t>& sizes = parameter_block_sizes();
     const int out_rows = cols_ + 1;
@@ -107,23 +70,22 @@ class CompressedElementCost : public ceres::CostFunction {
     }
     if (analytic_) return analytic_jacobian(params, residuals, jacobians);
     // The inner Jacobian of the variable blocks only (Ceres passes nullptr
-    // for blocks held constant), stacked column-major as A.
+    // for blocks held constant), stacked as the columns of M = [A | r].
     jbuf.resize(std::size_t(rows_) * std::size_t(cols_));
     jptr.assign(sizes.size(), nullptr);
     int active = 0;
     for (std::size_t b = 0; b < sizes.size(); ++b)
       if (jacobians[b]) jptr[b] = jbuf.data() + std::size_t(rows_) * std::size_t(active), active += sizes[b];
     if (!inner_->Evaluate(params, r.data(), jptr.data())) return false;
-    A.resize(std::size_t(rows_) * std::size_t(active));
+    Eigen::MatrixXd& M = block_matrix();
+    M.resize(rows_, active + 1);
     for (std::size_t b = 0, c0 = 0; b < sizes.size(); ++b) {
       if (!jptr[b]) continue;
-      const double* J = jptr[b];
-      const std::size_t sb = std::size_t(sizes[b]);
-      for (int i = 0; i < rows_; ++i)
-        for (std::size_t k = 0; k < sb; ++k) A[std::size_t(i) * std::size_t(active) + c0 + k] = J[std::size_t(i) * sb + k];
-      c0 += sb;
+      M.middleCols(long(c0), sizes[b]) = Eigen::Map<const RowMat>(jptr[b], rows_, sizes[b]);
+      c0 += std::size_t(sizes[b]);
     }
-    return compress(A.data(), active, r.data(), residuals, jacobians);
+    M.col(active) = Eigen::Map<const Eigen::VectorXd>(r.data(), rows_);
+    return compress(active, residuals, jacobians);
   }
 
  private:
@@ -148,10 +110,9 @@ class CompressedElementCost : public ceres::CostFunction {
     thread_local std::vector<std::vector<J4>> jp;
     thread_local std::vector<const J4*> jptr;
     thread_local std::vector<J4> X, Y;
-    using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     thread_local RowMat S, An;
     thread_local Eigen::VectorXd r;
-    thread_local std::vector<double> x, y, det, rv;
+    thread_local std::vector<double> x, y, det;
     thread_local std::vector<int> col_of;  // block b's first column among the variable blocks, -1 if held
     // S, 2P x active, by Jets of the net over chunks of 4 variable columns.
     col_of.assign(sizes.size(), -1);
@@ -184,7 +145,6 @@ class CompressedElementCost : public ceres::CostFunction {
     // samples; columns: x_0..x_{P-1}, y_0..y_{P-1}), as ElementEnergy.
     static const double s3 = std::sqrt(3.0);
     r.resize(rows_);
-    rv.resize(std::size_t(rows_));
     An.setZero(rows_, long(P2));
     det.resize(K);
     thread_local Eigen::MatrixXd Dd;  // d det_k / d(net), K x 2P
@@ -237,47 +197,46 @@ class CompressedElementCost : public ceres::CostFunction {
       // u = d/m + m/d - 2: du = (1/m - m/d^2) dd + (1/d - d/m^2) dm.
       An.row(long(K + k)) = g * ((1.0 / mean - mean / (d * d)) * Dd.row(long(k)) + (1.0 / d - d / (mean * mean)) * Dm);
     }
-    // A = A_net S (rows_ x active), then one QR as for the automatic Jacobian.
-    thread_local RowMat A;
-    A.noalias() = An * S.leftCols(active);
-    for (long i = 0; i < rows_; ++i) rv[std::size_t(i)] = r(i);
-    return compress(A.data(), active, rv.data(), residuals, jacobians);
+    // M = [A_net S | r] (rows_ x (active + 1)), then one QR as for the
+    // automatic Jacobian.
+    Eigen::MatrixXd& M = block_matrix();
+    M.resize(rows_, active + 1);
+    M.leftCols(active).noalias() = An * S.leftCols(active);
+    M.col(active) = r;
+    return compress(active, residuals, jacobians);
   }
 
-  /// From A (rows_ x active, row-major) and r: QR, then Ceres' rows.
-  bool compress(double* A, int active, double* rr, double* residuals, double** jacobians) const {
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  /// The per-thread [A | r] (rows_ x (active + 1), column-major) that
+  /// compress() factors.
+  static Eigen::MatrixXd& block_matrix() {
+    thread_local Eigen::MatrixXd M;
+    return M;
+  }
+
+  /// From M = [A | r] (block_matrix()): its QR, then Ceres' rows (R, Q^T r).
+  bool compress(int active, double* residuals, double** jacobians) const {
+    thread_local Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+    qr.compute(block_matrix());
+    const Eigen::MatrixXd& R = qr.matrixQR();  // R on and above the diagonal
     const int out_rows = cols_ + 1;
-    householder_reduce(A, rows_, active, active, rr);
     std::fill(residuals, residuals + out_rows, 0.0);
-    double rest2 = 0;
-    for (int i = 0; i < active; ++i) residuals[i] = rr[i];
-    for (int i = active; i < rows_; ++i) rest2 += rr[i] * rr[i];
-    residuals[active] = std::sqrt(rest2);
-    write_jacobians(A, active, active, jacobians);
-    return true;
-  }
-
-  /// The first n rows of an upper triangular R (row-major, row stride lda) into
-  /// Ceres' row-major per-block Jacobians (variable blocks in order), the
-  /// other rows 0.
-  void write_jacobians(const double* R, int lda, int n, double** jacobians) const { write(R, lda, n, jacobians, true); }
-  /// The same for a full n x n matrix.
-  void write_full(const double* R, int lda, int n, double** jacobians) const { write(R, lda, n, jacobians, false); }
-  void write(const double* R, int lda, int n, double** jacobians, bool upper) const {
+    for (int i = 0; i < active; ++i) residuals[i] = R(i, active);
+    residuals[active] = std::fabs(R(active, active));
+    // R's first `active` columns into Ceres' row-major per-block Jacobians
+    // (variable blocks in order), the rows below `active` 0.
     const std::vector<int32_t>& sizes = parameter_block_sizes();
-    const std::size_t out_rows = std::size_t(cols_ + 1);
     for (std::size_t b = 0, c0 = 0; b < sizes.size(); ++b) {
       if (!jacobians[b]) continue;
       const std::size_t sb = std::size_t(sizes[b]);
       double* J = jacobians[b];
-      std::fill(J, J + out_rows * sb, 0.0);
-      for (std::size_t k = 0; k < sb; ++k) {
-        const std::size_t col = c0 + k;
-        const std::size_t last = upper ? std::min(col + 1, std::size_t(n)) : std::size_t(n);
-        for (std::size_t i = 0; i < last; ++i) J[i * sb + k] = R[i * std::size_t(lda) + col];
-      }
+      std::fill(J, J + std::size_t(out_rows) * sb, 0.0);
+      for (std::size_t k = 0; k < sb; ++k)
+        for (std::size_t i = 0; i <= c0 + k; ++i) J[i * sb + k] = R(long(i), long(c0 + k));
       c0 += sb;
     }
+    return true;
   }
 
   std::unique_ptr<ElementAutoDiffCost> inner_;
