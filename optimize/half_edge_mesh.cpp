@@ -62,7 +62,7 @@ void HalfEdgeMesh::edge_points(FH f, VH from, VH to, std::vector<Vec2<Rational>>
 }
 
 Rational HalfEdgeMesh::round_if(const Rational& q) const {
-  if (!doubles) return q;
+  if (!doubles || is_double_value(q)) return q;
   const double d = nearest_double(q);
   return std::isfinite(d) ? rational_from_double(d) : q;
 }
