@@ -20,6 +20,8 @@
 #include <utility>
 
 #include "backends/backend_concept.hpp"
+#include "backends/double_filter.hpp"
+#include "backends/predicate_stats.hpp"
 
 namespace bguard {
 
@@ -59,9 +61,28 @@ struct FloatBackend {
   static std::pair<Poly<FT>, Poly<FT>> bisect_curve(const Poly<FT>& c, const CurveCompanion& cc,
                                                     CurveCompanion& left, CurveCompanion& right);
 
-  static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v);
-  static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v);
-  static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);
+  // The exact predicates: the semi-static filter inline (most calls end
+  // there; one call into predicates.cpp each was 9 % of rbg/float on rational
+  // C), the exact evaluation (expansions, else GMP) out of line.
+  static int sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
+    ++predicate_stats().invocations;
+    if (const int s = double_filter::filtered_sign(u.x * v.y, u.y * v.x); s != 2) return s;
+    return sign_cross_exact(u, v);
+  }
+  static int sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
+    ++predicate_stats().invocations;
+    if (const int s = double_filter::filtered_sign(u.x * v.x, -(u.y * v.y)); s != 2) return s;  // a + b
+    return sign_dot_exact(u, v);
+  }
+  static int orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r) {
+    ++predicate_stats().invocations;
+    if (const int s = double_filter::filtered_sign((q.x - p.x) * (r.y - p.y), (q.y - p.y) * (r.x - p.x)); s != 2)
+      return s;
+    return orientation_exact(p, q, r);
+  }
+  static int sign_cross_exact(const Vec2<FT>& u, const Vec2<FT>& v);
+  static int sign_dot_exact(const Vec2<FT>& u, const Vec2<FT>& v);
+  static int orientation_exact(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r);
   static int compare(const FT& a, const FT& b) { return a < b ? -1 : (a > b ? 1 : 0); }
 };
 

@@ -11,11 +11,13 @@
 #include "backends/envelope_intersection.hpp"
 #include "backends/exact_backend.hpp"
 #include "backends/float_backend.hpp"
+#include "backends/double_filter.hpp"
 #include "backends/predicate_stats.hpp"
 
 namespace bguard {
 
 namespace {
+using double_filter::filtered_sign;
 
 int sign_of(const Rational& v) { return sgn(v); }
 int sign_of(const InlineRational& v) { return v.sign(); }
@@ -37,28 +39,6 @@ Rational exact(double v) {
   return rational_from_double(v);
 }
 
-// Below this magnitude a product may have lost bits to gradual underflow,
-// which the relative error bound does not cover: decide exactly instead.
-constexpr double kUnderflowGuard = 1e-290;
-
-// Error bounds for expressions of exact double inputs evaluated in double
-// (Shewchuk 1997, "Adaptive precision floating-point arithmetic"): for
-// a*b - c*d the computed value errs by at most (3u + 16u^2)(|ab| + |cd|) with
-// u = 2^-53; orient2d on differences of inputs has the same bound ccwerrboundA.
-constexpr double kU = 1.1102230246251565e-16;  // 2^-53
-constexpr double kTwoProductBound = (3.0 + 16.0 * kU) * kU;
-
-/// The semi-static filter on l - r, with l and r the two rounded products of
-/// a 2x2 determinant or dot product: its sign when certain, else 2.
-int filtered_sign(double l, double r) {
-  const double det = l - r;
-  const double bound = kTwoProductBound * (std::fabs(l) + std::fabs(r));
-  if (bound > kUnderflowGuard && std::isfinite(bound)) {
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
-  return 2;
-}
 
 }  // namespace
 
@@ -228,11 +208,8 @@ int ExactBackend::sign_cross_diff(const Vec2<FT>& a, const Vec2<FT>& b, const Ve
 
 // --- float backend ---------------------------------------------------------
 
-int FloatBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
+int FloatBackend::sign_cross_exact(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
-  ++st.invocations;
-  const double a = u.x * v.y, b = u.y * v.x;
-  if (const int s = filtered_sign(a, b); s != 2) return s;
   ++st.exact_fallbacks;
   if (expansion_safe({u.x, u.y, v.x, v.y})) {
     Expansion e;
@@ -243,11 +220,8 @@ int FloatBackend::sign_cross(const Vec2<FT>& u, const Vec2<FT>& v) {
   return sign_of(Rational(exact(u.x) * exact(v.y) - exact(u.y) * exact(v.x)));
 }
 
-int FloatBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
+int FloatBackend::sign_dot_exact(const Vec2<FT>& u, const Vec2<FT>& v) {
   auto& st = predicate_stats();
-  ++st.invocations;
-  const double a = u.x * v.x, b = u.y * v.y;
-  if (const int s = filtered_sign(a, -b); s != 2) return s;  // a + b
   ++st.exact_fallbacks;
   if (expansion_safe({u.x, u.y, v.x, v.y})) {
     Expansion e;
@@ -258,11 +232,8 @@ int FloatBackend::sign_dot(const Vec2<FT>& u, const Vec2<FT>& v) {
   return sign_of(Rational(exact(u.x) * exact(v.x) + exact(u.y) * exact(v.y)));
 }
 
-int FloatBackend::orientation(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r) {
+int FloatBackend::orientation_exact(const Vec2<FT>& p, const Vec2<FT>& q, const Vec2<FT>& r) {
   auto& st = predicate_stats();
-  ++st.invocations;
-  const double left = (q.x - p.x) * (r.y - p.y), right = (q.y - p.y) * (r.x - p.x);
-  if (const int s = filtered_sign(left, right); s != 2) return s;
   ++st.exact_fallbacks;
   if (expansion_safe({p.x, p.y, q.x, q.y, r.x, r.y})) {
     // (q - p) x (r - p) = qx ry - qx py - px ry - qy rx + qy px + py rx (the px py terms cancel).
