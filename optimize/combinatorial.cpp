@@ -20,7 +20,13 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 /// weight does not change a max; the points are the objective's).
 constexpr double kSampleLatticeWeight = 0.1;
 
-void add(GeometricStats& a, const GeometricStats& b) {
+/// Accumulates one remesh iteration's geometric phase. The objectives are
+/// of different meshes in each phase, so they are not summed: "before" is
+/// the first phase's start, "after" the last phase's end.
+void add(GeometricStats& a, const GeometricStats& b, bool first) {
+  if (first) a.objective_before = b.objective_before;
+  a.objective_after = b.objective_after;
+  a.frozen_elements += b.frozen_elements;
   a.iterations += b.iterations;
   a.rounds += b.rounds;
   a.accepted_steps += b.accepted_steps;
@@ -82,7 +88,7 @@ RemeshResult remesh(const Mesh<Rational>& input, const CurveSet& curves, const R
         MeshModel model(mesh, curves, mo);
         const GeometricStats g = opt.newton ? optimize_geometry_newton(model, opt.geometric)
                                             : optimize_geometry_ceres(model, opt.geometric);
-        add(st.geometric, g);
+        add(st.geometric, g, it == 0);
         if (g.reverted) {
           r.reason = "geometric optimisation: the final state failed re-certification (reverted)";
           return r;

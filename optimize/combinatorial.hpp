@@ -46,7 +46,7 @@ struct RemeshIteration {
 struct RemeshStats {
   std::vector<RemeshIteration> iterations;
   OperatorCounts split, collapse, flip;
-  GeometricStats geometric;  ///< summed over the iterations' geometric phases
+  GeometricStats geometric;  ///< summed over the iterations' geometric phases (objective: first phase's start, last phase's end)
   CertifyStats certify;      ///< the operators' certificates
   double e_limit_start = 0;
   double ms_combinatorial = 0, ms_geometric = 0;

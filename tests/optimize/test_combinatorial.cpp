@@ -331,6 +331,13 @@ void remesh_and_verify(const CurveSet& set, opt::OptimizeOptions o) {
   EXPECT_TRUE(r.stats.remeshed);
   EXPECT_EQ(rs.iterations.size(), std::size_t(o.remesh_iterations));
   EXPECT_GT(rs.split.done + rs.collapse.done + rs.flip.done, 0u);
+  if (o.iterations > 0) {
+    // The geometric phases' objectives: the first phase's start and the last
+    // phase's end (they were never accumulated, so always 0 before).
+    EXPECT_GT(rs.geometric.objective_before, 0.0);
+    EXPECT_GT(rs.geometric.objective_after, 0.0);
+    EXPECT_TRUE(std::isfinite(rs.geometric.objective_before) && std::isfinite(rs.geometric.objective_after));
+  }
   if (doubles) {
     for (const auto& q : r.mesh.control_points) EXPECT_TRUE(exact_double(q.x) && exact_double(q.y));
     for (const auto& w : r.mesh.weights) EXPECT_TRUE(exact_double(w));
