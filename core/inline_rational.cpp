@@ -218,23 +218,20 @@ double InlineRational::get_d() const {
   return double(n_) / double(d_);
 }
 
-std::size_t InlineRational::bits() const {
-  if (big_) return std::max(mpz_sizeinbase(big_->get_num_mpz_t(), 2), mpz_sizeinbase(big_->get_den_mpz_t(), 2));
-  auto width = [](u128 m) -> std::size_t {
-    const auto hi = static_cast<std::uint64_t>(m >> 64), lo = static_cast<std::uint64_t>(m);
-    if (hi) return 128 - std::size_t(__builtin_clzll(hi));
-    return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 1;  // mpz_sizeinbase(0) is 1
-  };
-  return std::max(width(u128(n_ < 0 ? -n_ : n_)), width(u128(d_)));
-}
-
 namespace {
+/// Bits of m (0 for 0).
 std::size_t width128(u128 m) {
   const auto hi = static_cast<std::uint64_t>(m >> 64), lo = static_cast<std::uint64_t>(m);
   if (hi) return 128 - std::size_t(__builtin_clzll(hi));
   return lo ? 64 - std::size_t(__builtin_clzll(lo)) : 0;
 }
 }  // namespace
+
+std::size_t InlineRational::bits() const {
+  if (big_) return std::max(mpz_sizeinbase(big_->get_num_mpz_t(), 2), mpz_sizeinbase(big_->get_den_mpz_t(), 2));
+  // The denominator is >= 1, so the maximum is >= 1 (mpz_sizeinbase(0) is 1).
+  return std::max(width128(u128(n_ < 0 ? -n_ : n_)), width128(u128(d_)));
+}
 
 std::size_t InlineRational::numerator_bits() const {
   if (big_) return sgn(*big_) == 0 ? 0 : mpz_sizeinbase(big_->get_num_mpz_t(), 2);
@@ -334,6 +331,15 @@ namespace {
 i128 floor_of(i128 n, i128 d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
 }  // namespace
 
+InlineRational InlineRational::reduced(i128 num, i128 den) {
+  InlineRational r;
+  if (num == 0) return r;
+  const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
+  r.n_ = div_exact(num, g);
+  r.d_ = div_exact(den, g);
+  return r;
+}
+
 InlineRational InlineRational::small_combination(const InlineRational* const* q, const unsigned long* c, int k,
                                                  unsigned long m) {
   // Short operands (numerators and denominators below 2^60, weights and m
@@ -354,13 +360,7 @@ InlineRational InlineRational::small_combination(const InlineRational* const* q,
     if (short_ok) {
       i128 num = 0;
       for (int t = 0; t < k; ++t) num += q[t]->n_ * div_exact(l, q[t]->d_) * i128(c[t]);
-      InlineRational r;
-      if (num == 0) return r;
-      const i128 den = l * i128(m);
-      const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
-      r.n_ = div_exact(num, g);
-      r.d_ = div_exact(den, g);
-      return r;
+      return reduced(num, l * i128(m));
     }
   }
   // Inline: the sum over the least common denominator L, then one reduction
@@ -384,14 +384,7 @@ InlineRational InlineRational::small_combination(const InlineRational* const* q,
     if (inline_ok) num += b;
   }
   i128 den;
-  if (inline_ok && mul_fits(lcm, i128(m), den)) {
-    InlineRational r;
-    if (num == 0) return r;
-    const i128 g = i128(gcd(u128(iabs(num)), u128(den)));
-    r.n_ = div_exact(num, g);
-    r.d_ = div_exact(den, g);
-    return r;
-  }
+  if (inline_ok && mul_fits(lcm, i128(m), den)) return reduced(num, den);
   InlineRational sum = 0;
   for (int t = 0; t < k; ++t) sum = sum + InlineRational(c[t]) * *q[t];
   return sum / InlineRational(m);

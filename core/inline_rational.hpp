@@ -221,6 +221,8 @@ class InlineRational {
   void assign(Rational&& q);
   static InlineRational slow(const InlineRational& a, const InlineRational& b, char op);
   std::size_t big_hash() const noexcept;
+  /// num / den reduced (den > 0, both inline): the tail of small_combination()'s paths.
+  static InlineRational reduced(i128 num, i128 den);
   /// The value as an mpq: the heap value itself, or `tmp` set to the inline one.
   mpq_srcptr mpq(mpq_ptr tmp) const;
   /// A canonical mpq as an InlineRational (inline when it fits).
