@@ -252,6 +252,21 @@ double InlineRational::nearest() const {
   if (!big_) {
     const double a = double(n_), b = double(d_);
     if (i128(a) == n_ && i128(b) == d_) return a / b;  // one correctly rounded operation
+    if ((d_ & (d_ - 1)) == 0) {
+      // A dyadic n / 2^k whose numerator has more than 53 significant bits
+      // (the float optimisation's subdivided nets, optimize/element_nets.cpp):
+      // round |n| to 53 bits, ties to even, then scale by 2^(shift - k). The
+      // scaling is exact: |n| < 2^126 and k <= 126, so the result's exponent
+      // stays within [-125, 126], far inside the normal range (no second
+      // rounding as a subnormal would take).
+      const u128 m = n_ < 0 ? u128(-n_) : u128(n_);
+      const int shift = int(width128(m)) - 53;  // > 0: n_ is not a double
+      u128 q = m >> shift;
+      const u128 rest = m & ((u128(1) << shift) - 1), half = u128(1) << (shift - 1);
+      if (rest > half || (rest == half && (q & 1))) ++q;  // q <= 2^53: exact as a double
+      const double r = std::ldexp(double(static_cast<std::uint64_t>(q)), shift - ctz128(u128(d_)));
+      return n_ < 0 ? -r : r;
+    }
   }
   return nearest_double(rational());
 }

@@ -41,6 +41,10 @@ Rational rational_from_double(double v) {
 }
 
 bool exact_double(const Rational& q, double* out) {
+  if (short_dyadic(q)) {  // num / 2^k, |num| < 2^53: both conversions exact, no division
+    if (out) *out = std::ldexp(mpz_get_d(q.get_num_mpz_t()), -int(mpz_scan1(q.get_den_mpz_t(), 0)));
+    return true;
+  }
   const double d = q.get_d();
   if (!std::isfinite(d)) return false;
   if (rational_from_double(d) != q) return false;

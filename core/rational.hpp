@@ -27,6 +27,18 @@ Rational rational_from_double(double v);
 /// True iff q is exactly representable as a double (then *out receives it).
 bool exact_double(const Rational& q, double* out = nullptr);
 
+/// Whether q is num / 2^k with |num| < 2^53 and k <= 1022: zero or a normal
+/// double, decided from the numbers' sizes without converting (a few
+/// instructions, where a conversion and the way back cost thousands). Every
+/// such q is a double; the converse fails only for subnormals and integers
+/// of more than 53 bits (exact_double decides those).
+inline bool short_dyadic(const Rational& q) {
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  if (mpz_sizeinbase(num, 2) > 53) return false;
+  const mp_bitcnt_t k = mpz_scan1(den, 0);  // den > 0 (canonical)
+  return mpz_sizeinbase(den, 2) == k + 1 && k <= 1022;
+}
+
 /// The double nearest to q, ties to even (IEEE 754 round-to-nearest of the
 /// exact value, subnormals included; +-inf beyond the double range). A
 /// construction rounded this way is off by at most half an ulp, however deep

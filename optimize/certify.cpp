@@ -89,9 +89,10 @@ bool certify_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<
   return certify_exact(n, p, w.empty() ? nullptr : &w, stats, std::size_t(-1), nullptr);
 }
 
-bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats) {
+bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats,
+                 const EnclosureCache* cache) {
   for (std::size_t t = 0; t < m.triangles(); ++t)
-    if (!certify_element(m, t, values, stats)) return false;
+    if (!certify_element(m, t, values, stats, nullptr, cache)) return false;
   return true;
 }
 

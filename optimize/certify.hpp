@@ -46,6 +46,9 @@ bool certify_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<
 
 /// True iff every triangle of the state `values` is certified regular
 /// (a solver's final state, certified as a whole before it is kept).
-bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats);
+/// `cache`: the solver's enclosures, so that the interval filter decides
+/// first, as for each candidate (certify_element).
+bool certify_all(const MeshModel& m, const MeshModel::BlockValues& values, CertifyStats& stats,
+                 const EnclosureCache* cache = nullptr);
 
 }  // namespace bguard::opt

@@ -110,7 +110,8 @@ class CompressedElementCost : public ceres::CostFunction {
     thread_local std::vector<std::vector<J4>> jp;
     thread_local std::vector<const J4*> jptr;
     thread_local std::vector<J4> X, Y;
-    thread_local RowMat S, An;
+    thread_local RowMat S;
+    thread_local Eigen::MatrixXd An;  // column-major: A's columns are sums of its columns
     thread_local Eigen::VectorXd r;
     thread_local std::vector<double> x, y, det;
     thread_local std::vector<int> col_of;  // block b's first column among the variable blocks, -1 if held
@@ -199,9 +200,24 @@ class CompressedElementCost : public ceres::CostFunction {
     }
     // M = [A_net S | r] (rows_ x (active + 1)), then one QR as for the
     // automatic Jacobian.
+    // S is sparse: a free vertex, edge or face point's coordinate moves one
+    // net coordinate, a sliding vertex's parameter the points of its curve
+    // edges. So A's columns are short sums of A_net's columns, not a dense
+    // product (callgrind, C 100 float: the dense GEMM was 6 % of all
+    // instructions). Terms in the order of the net's coordinates.
     Eigen::MatrixXd& M = block_matrix();
     M.resize(rows_, active + 1);
-    M.leftCols(active).noalias() = An * S.leftCols(active);
+    for (int c = 0; c < active; ++c) {
+      auto col = M.col(c);
+      bool first = true;
+      for (long q = 0; q < long(P2); ++q) {
+        const double sq = S(q, c);
+        if (sq == 0.0) continue;
+        if (first) col.noalias() = sq * An.col(q), first = false;
+        else col.noalias() += sq * An.col(q);
+      }
+      if (first) col.setZero();
+    }
     M.col(active) = r;
     return compress(active, residuals, jacobians);
   }

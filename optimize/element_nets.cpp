@@ -3,23 +3,62 @@
 #include <cmath>
 #include <limits>
 
+#include "core/inline_rational.hpp"
 #include "optimize/curve_pieces.hpp"
 
 namespace bguard::opt {
 
+namespace {
+
+/// The subdivision's own number type: the nets' values are doubles (float
+/// meshes) or short rationals, whose midpoint sums stay within 128 bits, so
+/// InlineRational keeps them off the heap (GMP beyond that, the same exact
+/// values). Callgrind, C 100 float optimisation: sub_net's mpq arithmetic was
+/// 8 % of all instructions.
+using Num = InlineRational;
+
+/// An exact value handed back as a mesh number: rounded to the nearest double
+/// for float meshes (HalfEdgeMesh::round_if's rule: kept exact where the
+/// double would not be finite).
+Rational mesh_number(const Num& v, bool to_doubles) {
+  Rational out;
+  if (to_doubles) {
+    const double d = v.nearest();
+    if (std::isfinite(d)) return rational_from_double(d);
+  }
+  v.assign_to(out);
+  return out;
+}
+
+}  // namespace
+
 void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rational>& w, const std::array<Bary, 3>& d,
-             std::vector<Vec2<Rational>>& out_p, std::vector<Rational>& out_w) {
+             std::vector<Vec2<Rational>>& out_p, std::vector<Rational>& out_w, bool to_doubles) {
   const bool rational = !w.empty();
   const std::size_t per = triangle_point_count(n);
   // Homogeneous points (w x, w y, w): de Casteljau steps with different
   // barycentric arguments evaluate the blossom.
-  std::vector<std::array<Rational, 3>> H(per);
+  std::vector<std::array<Num, 3>> H(per);
   for (std::size_t q = 0; q < per; ++q) {
-    const Rational wq = rational ? w[q] : Rational(1);
-    H[q] = {wq * p[q].x, wq * p[q].y, wq};
+    if (rational) {
+      const Num wq(w[q]);
+      H[q] = {wq * Num(p[q].x), wq * Num(p[q].y), wq};
+    } else {
+      H[q] = {Num(p[q].x), Num(p[q].y), Num(1)};
+    }
   }
   out_p.assign(per, {});
   out_w.assign(rational ? per : 0, Rational(1));
+  // The net point from its homogeneous form (polynomial nets keep w = 1:
+  // every step is a convex combination).
+  auto put = [&](std::size_t pos, const std::array<Num, 3>& q) {
+    if (!rational) {
+      out_p[pos] = {mesh_number(q[0], to_doubles), mesh_number(q[1], to_doubles)};
+      return;
+    }
+    out_p[pos] = {mesh_number(q[0] / q[2], to_doubles), mesh_number(q[1] / q[2], to_doubles)};
+    out_w[pos] = mesh_number(q[2], to_doubles);
+  };
   // Fast path (every split): each argument a corner e_a, e_b, e_c or the
   // midpoint M of a b. A corner argument only selects a sub-net and M
   // steps commute with it, so b(.., M^m, ..) is the point of the net after m
@@ -40,16 +79,18 @@ void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rati
     return true;
   }();
   if (fast) {
-    std::vector<std::vector<std::array<Rational, 3>>> level{H};
+    const Num two(2);
+    std::vector<std::vector<std::array<Num, 3>>> level{H};
     for (int m = n; m >= 1; --m) {
       const auto& L = level.back();
-      std::vector<std::array<Rational, 3>> next(triangle_point_count(m - 1));
+      std::vector<std::array<Num, 3>> next(triangle_point_count(m - 1));
       for (int a = 0; a <= m - 1; ++a)
         for (int b = 0; a + b <= m - 1; ++b) {
           const auto& pa = L[bernstein_index(m, a + 1, b)];
           const auto& pb = L[bernstein_index(m, a, b + 1)];
           auto& r = next[bernstein_index(m - 1, a, b)];
-          for (int c = 0; c < 3; ++c) r[std::size_t(c)] = half * (pa[std::size_t(c)] + pb[std::size_t(c)]);
+          for (int c = 0; c < (rational ? 3 : 2); ++c) r[std::size_t(c)] = (pa[std::size_t(c)] + pb[std::size_t(c)]) / two;
+          if (!rational) r[2] = Num(1);
         }
       level.push_back(std::move(next));
     }
@@ -62,20 +103,20 @@ void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rati
           if (u < 0) mid += cnt[s];
           else idx[u] += cnt[s];
         }
-        const auto& q = level[std::size_t(mid)][bernstein_index(n - mid, idx[0], idx[1])];
-        const std::size_t pos = bernstein_index(n, i, j);
-        out_p[pos] = {q[0] / q[2], q[1] / q[2]};
-        if (rational) out_w[pos] = q[2];
+        put(bernstein_index(n, i, j), level[std::size_t(mid)][bernstein_index(n - mid, idx[0], idx[1])]);
       }
     return;
   }
-  std::vector<std::array<Rational, 3>> cur, next;
+  std::array<std::array<Num, 3>, 3> du;
+  for (int s = 0; s < 3; ++s)
+    for (int c = 0; c < 3; ++c) du[std::size_t(s)][std::size_t(c)] = Num(d[std::size_t(s)][std::size_t(c)]);
+  std::vector<std::array<Num, 3>> cur, next;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; i + j <= n; ++j) {
       cur = H;
       int m = n;
       for (int step = 0; step < n; ++step) {
-        const Bary& u = d[std::size_t(step < i ? 0 : step < i + j ? 1 : 2)];
+        const auto& u = du[std::size_t(step < i ? 0 : step < i + j ? 1 : 2)];
         next.assign(triangle_point_count(m - 1), {});
         for (int a = 0; a <= m - 1; ++a)
           for (int b = 0; a + b <= m - 1; ++b) {
@@ -83,7 +124,7 @@ void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rati
                               pc = bernstein_index(m, a, b);
             auto& r = next[bernstein_index(m - 1, a, b)];
             for (int c = 0; c < 3; ++c) {
-              Rational v = 0;
+              Num v = 0;
               if (sgn(u[0]) != 0) v += u[0] * cur[pa][std::size_t(c)];
               if (sgn(u[1]) != 0) v += u[1] * cur[pb][std::size_t(c)];
               if (sgn(u[2]) != 0) v += u[2] * cur[pc][std::size_t(c)];
@@ -93,10 +134,7 @@ void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rati
         cur.swap(next);
         --m;
       }
-      const std::size_t pos = bernstein_index(n, i, j);
-      const Rational& W = cur[0][2];
-      out_p[pos] = {cur[0][0] / W, cur[0][1] / W};
-      if (rational) out_w[pos] = W;
+      put(bernstein_index(n, i, j), cur[0]);
     }
 }
 
@@ -123,13 +161,20 @@ Rational corner_weight(const HalfEdgeMesh& h, VH v) {
 EdgePoints straight_edge(const HalfEdgeMesh& h, VH va, VH vb) {
   const Vec2<Rational>& a = h.vd(va).p;
   const Vec2<Rational>& b = h.vd(vb).p;
+  // ((n - s) a + s b) / n, one gcd per number (InlineRational::small_combination).
+  const Num ax(a.x), ay(a.y), bx(b.x), by(b.y);
+  const Num* xs[2] = {&ax, &bx};
+  const Num* ys[2] = {&ay, &by};
   EdgePoints e;
-  for (int s = 0; s <= h.n; ++s) {
-    const Rational l(s, h.n);
-    const Vec2<Rational> q = a + l * (b - a);
-    e.p.push_back({h.round_if(q.x), h.round_if(q.y)});
+  e.p.reserve(std::size_t(h.n + 1));
+  e.p.push_back(a);
+  for (int s = 1; s < h.n; ++s) {
+    const unsigned long c[2] = {static_cast<unsigned long>(h.n - s), static_cast<unsigned long>(s)};
+    const auto m = static_cast<unsigned long>(h.n);
+    e.p.push_back({mesh_number(Num::small_combination(xs, c, 2, m), h.doubles),
+                   mesh_number(Num::small_combination(ys, c, 2, m), h.doubles)});
   }
-  e.p.front() = a, e.p.back() = b;
+  e.p.push_back(b);
   if (h.rational) {
     e.w.assign(std::size_t(h.n + 1), Rational(1));
     e.w.front() = corner_weight(h, va);
@@ -148,14 +193,19 @@ FaceNet assemble_net(const HalfEdgeMesh& h, const std::array<VH, 3>& corner, con
   const Vec2<Rational>& a = h.vd(corner[0]).p;
   const Vec2<Rational>& b = h.vd(corner[1]).p;
   const Vec2<Rational>& c = h.vd(corner[2]).p;
-  for (const std::size_t pos : interior_layout(n)) {
-    // Recover (i, j) of the layout position.
+  if (n >= 3) {
+    // Interior point (i, j): (i a + j b + (n - i - j) c) / n.
+    const Num cx[3] = {Num(a.x), Num(b.x), Num(c.x)}, cy[3] = {Num(a.y), Num(b.y), Num(c.y)};
+    const Num* xs[3] = {&cx[0], &cx[1], &cx[2]};
+    const Num* ys[3] = {&cy[0], &cy[1], &cy[2]};
     for (int i = 1; i < n; ++i)
-      for (int j = 1; i + j < n; ++j)
-        if (bernstein_index(n, i, j) == pos) {
-          const Vec2<Rational> q = (Rational(i) * a + Rational(j) * b + Rational(n - i - j) * c) / Rational(n);
-          f.p[pos] = {h.round_if(q.x), h.round_if(q.y)};
-        }
+      for (int j = 1; i + j < n; ++j) {
+        const unsigned long k[3] = {static_cast<unsigned long>(i), static_cast<unsigned long>(j),
+                                    static_cast<unsigned long>(n - i - j)};
+        const auto m = static_cast<unsigned long>(n);
+        f.p[bernstein_index(n, i, j)] = {mesh_number(Num::small_combination(xs, k, 3, m), h.doubles),
+                                         mesh_number(Num::small_combination(ys, k, 3, m), h.doubles)};
+      }
   }
   for (int k = 0; k < 3; ++k) {
     const std::vector<std::size_t> lay = edge_layout(n, k);

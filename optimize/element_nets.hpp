@@ -31,8 +31,10 @@ using Bary = std::array<Rational, 3>;
 /// The net of the sub-triangle with domain corners d0, d1, d2 of the net
 /// (p, w) (w empty: polynomial): control point (i, j, k) is the blossom
 /// b(d0^i, d1^j, d2^k), evaluated on homogeneous points for rational nets.
+/// `to_doubles`: every output number rounded to the nearest double (float
+/// meshes, as HalfEdgeMesh::round_if).
 void sub_net(int n, const std::vector<Vec2<Rational>>& p, const std::vector<Rational>& w, const std::array<Bary, 3>& d,
-             std::vector<Vec2<Rational>>& out_p, std::vector<Rational>& out_w);
+             std::vector<Vec2<Rational>>& out_p, std::vector<Rational>& out_w, bool to_doubles = false);
 
 /// Edge control points (from one end to the other) and weights.
 struct EdgePoints {

@@ -244,7 +244,7 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
 
   // Ceres leaves the last accepted state in the blocks; it was certified when
   // it was a candidate. Certify it once more as a whole before it is used.
-  st.reverted = !certify_all(model, model.current(), st.certify);
+  st.reverted = !certify_all(model, model.current(), st.certify, &cache);
   if (st.reverted)
     for (std::size_t b = 0; b < start.size(); ++b) model.blocks()[b].value = start[b];
   st.objective_after = energy_figures(model).objective;

@@ -46,12 +46,7 @@ namespace bguard::opt {
 /// keep many of the old control points, and nearest_double and the way back
 /// to a rational cost ~3,600 instructions per number (5 % of all at C100,
 /// callgrind) where this test costs a few.
-inline bool is_double_value(const Rational& q) {
-  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
-  if (mpz_sizeinbase(num, 2) > 53) return false;
-  const mp_bitcnt_t k = mpz_scan1(den, 0);  // den > 0 (canonical)
-  return mpz_sizeinbase(den, 2) == k + 1 && k <= 1022;
-}
+inline bool is_double_value(const Rational& q) { return short_dyadic(q); }
 
 enum class VertexKind { fixed, free, on_curve, on_side };
 enum class EdgeKind { curve, linear, free };

@@ -261,7 +261,7 @@ GeometricStats optimize_geometry_newton(MeshModel& model, const GeometricOptions
   for (std::size_t b = 0; b < model.blocks().size(); ++b)
     std::copy(x.begin() + long(offset[b]), x.begin() + long(offset[b + 1]), model.blocks()[b].value.begin());
   // Certify the final state as a whole (every accepted candidate was).
-  st.reverted = !certify_all(model, model.current(), st.certify);
+  st.reverted = !certify_all(model, model.current(), st.certify, &cache);
   if (st.reverted)
     for (std::size_t b = 0; b < model.blocks().size(); ++b) model.blocks()[b].value = model.blocks()[b].initial;
   st.objective_after = objective(x, false);

@@ -70,9 +70,7 @@ OpOutcome try_split(HalfEdgeMesh& h, EH e, const OperatorContext& ctx) {
     for (int s = 0; s < 2; ++s) {
       Half hf;
       const std::array<Bary, 3> d = s == 0 ? std::array<Bary, 3>{A, M, C} : std::array<Bary, 3>{M, B, C};
-      sub_net(n, p, pw, d, hf.net.p, hf.net.w);
-      for (auto& q : hf.net.p) q = {h.round_if(q.x), h.round_if(q.y)};
-      for (auto& q : hf.net.w) q = h.round_if(q);
+      sub_net(n, p, pw, d, hf.net.p, hf.net.w, h.doubles);
       hf.net.corner = s == 0 ? std::array<VH, 3>{a, VH(), o} : std::array<VH, 3>{VH(), b, o};
       hf.zcorner = s == 0 ? 1 : 0;
       if (on_curve) {

@@ -188,3 +188,36 @@ TEST(InlineRational, GcdMatchesGmpOnEveryLengthPair) {
   EXPECT_EQ(InlineRational::gcd(12, 0), 12u);
   EXPECT_EQ(InlineRational::gcd(u128(1) << 100, 3), 1u);
 }
+
+// nearest() has a shortcut for dyadics n / 2^k whose numerator has more than
+// 53 bits (the float optimisation's subdivided nets): the same double as
+// GMP's correctly rounded nearest_double, ties included.
+TEST(InlineRational, NearestOfLongDyadicsIsGmpsNearest) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> nbits(54, 125), kbits(0, 126);
+  int shortcut = 0, ties = 0;
+  for (int i = 0; i < 20000; ++i) {
+    mpz_class n = 0;
+    const int b = nbits(rng);
+    for (int j = 0; j < b; j += 32) n = (n << 32) + mpz_class(static_cast<unsigned long>(rng() & 0xffffffffu));
+    n >>= int(mpz_sizeinbase(n.get_mpz_t(), 2)) > b ? int(mpz_sizeinbase(n.get_mpz_t(), 2)) - b : 0;
+    if (i % 3 == 0) {
+      // An exact tie: 53 bits, then a 1, then zeros (or the 54th bit alone).
+      n >>= std::max(0, b - 54);
+      n |= 1;
+      n <<= std::max(0, b - 54);
+      ++ties;
+    }
+    if (rng() % 2) n = -n;
+    mpz_class d = 1;
+    d <<= kbits(rng);
+    Rational q(n, d);
+    q.canonicalize();
+    const InlineRational a(q);
+    if (!a.is_inline()) continue;
+    if (!exact_double(q)) ++shortcut;
+    ASSERT_EQ(a.nearest(), nearest_double(q)) << q.get_str();
+  }
+  EXPECT_GT(shortcut, 15000);
+  EXPECT_GT(ties, 6000);
+}
