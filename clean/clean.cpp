@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "clean/approximate_rational.hpp"
 #include "clean/curve_ops.hpp"
 #include "clean/degenerate_curves.hpp"
 #include "clean/duplicates.hpp"
@@ -84,6 +85,7 @@ CleanResult clean_curves(const CurveSet& set, const std::vector<InputLoop>& loop
   }
   w.loops = loops;
   w.shape_rules = rules;
+  approximate_rational_curves(w);  // before the others: they handle what it changes
   drop_degenerate_curves(w);
   repair_irregular_curves(w);
   merge_duplicates(w);

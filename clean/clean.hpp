@@ -1,5 +1,7 @@
 // bguard clean: a certified clean-up of messy curve input (BG Sec. 5.3,
-// after TriWild's preprocessing), in five steps, one header each:
+// after TriWild's preprocessing), in five steps, one header each, after an
+// optional step 0 (CleanOptions::rational, default keep: not run):
+//   0. approximate_rational.hpp  rational curves replaced by cubic chains with a proven bound
 //   1. degenerate_curves.hpp  point curves dropped; irregular curves straightened or cut at their singular parameters
 //   2. duplicates.hpp         duplicates (also reversed) merged; overlapping straight pieces cut and kept once
 //   3. intersections.hpp      split at crossings: exact where rational, else certified rounding
@@ -10,7 +12,7 @@
 // check's message) until the check passes. Every change is logged with the
 // input curve (index and id), the kind and the reason (clean_log_json()).
 // A file that passes the check and has no degenerate curve comes back
-// unchanged.
+// unchanged (with rational curves kept, the default).
 #pragma once
 
 #include <map>

@@ -72,6 +72,13 @@ struct SvgCleanInput {
 };
 SvgCleanInput read_svg_for_clean(const std::string& path);
 
+/// What the clean-up does with rational curves (weights not all equal, e.g.
+/// SVG arcs, docs/formats.md "Arcs as rational quadratics"): keep them (the
+/// RBG constructions mesh them exactly) or replace them by polynomial cubic
+/// chains within the tolerance, with a proven bound (BG Sec. 5.3 "approximated
+/// occasional rational curves by polynomial curves"; clean/approximate_rational.hpp).
+enum class RationalMode { keep, approximate };
+
 struct CleanOptions {
   /// Geometric changes (chords over irregular parameters and zero-angle
   /// corners, the snap of certified rounding at crossings) are at most this
@@ -79,6 +86,11 @@ struct CleanOptions {
   double relative_tolerance = 1.0 / (1 << 20);
   int intersection_rounds = 6;   ///< check + split rounds of step 3
   std::size_t max_pair_tests = 200000;  ///< crossing search budget per pair of pieces
+  RationalMode rational = RationalMode::keep;
+  /// Bisection depth cap of the approximation (RationalMode::approximate):
+  /// a curve whose pieces of parameter length 2^-cap still miss the
+  /// tolerance is rejected (logged).
+  int approximation_max_depth = 30;
 };
 
 struct Work {
