@@ -1,5 +1,5 @@
 // bguard clean CURVES.json|FILE.svg -o CLEAN.json [--log LOG.json] [--fill-rule nonzero|evenodd]
-//              [--tolerance REL]
+//              [--tolerance REL] [--rational keep|approximate]
 // The certified clean-up (clean/clean.hpp). Exit codes (core/errors.hpp): 0
 // written; 2 usage; 3 invalid input (unreadable curves, a warning of an SVG
 // read directly, nothing left after the clean-up); 5 I/O error; 6 internal
@@ -27,10 +27,12 @@ int usage(const char* why) {
   if (why) std::fprintf(stderr, "bguard clean: %s\n", why);
   std::fprintf(stderr,
                "usage: bguard clean CURVES.json|FILE.svg -o CLEAN.json [--log LOG.json]\n"
-               "                    [--fill-rule nonzero|evenodd] [--tolerance REL]\n"
+               "                    [--fill-rule nonzero|evenodd] [--tolerance REL] [--rational keep|approximate]\n"
                "  --fill-rule: the rule of the closed loops of a JSON file for the union (default nonzero;\n"
                "               an SVG file's own rules are used)\n"
                "  --tolerance REL: largest geometric change, relative to the input's size (default 2^-20)\n"
+               "  --rational: keep rational curves (arcs; default) or approximate them by polynomial cubics\n"
+               "              within the tolerance, with a proven bound (docs/formats.md)\n"
                "exit codes: 0 written, 2 usage, 3 invalid input or nothing left, 5 I/O error, 6 internal error\n");
   return kExitUsage;
 }
@@ -61,6 +63,9 @@ int run_clean(int argc, char** argv) {
       const auto q = value() ? parse_decimal(v) : std::nullopt;
       if (!q || sgn(*q) <= 0 || *q >= 1) return usage("--tolerance needs a number in (0, 1)");
       opt.relative_tolerance = to_double(*q);
+    } else if (a == "--rational") {
+      if (!value() || (v != "keep" && v != "approximate")) return usage("--rational needs keep or approximate");
+      opt.rational = v == "keep" ? clean::RationalMode::keep : clean::RationalMode::approximate;
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (input.empty()) {

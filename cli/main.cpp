@@ -23,6 +23,7 @@ void usage(std::FILE* out) {
                "  export  MESH.json --to msh|vtu|svg -o FILE [--curves INPUT.json] [--approximate]\n"
                "  import  svg FILE.svg | font FONT --glyph G   -o CURVES.json (SVG is also read directly)\n"
                "  clean   CURVES.json|FILE.svg -o CLEAN.json [--log LOG.json]   (certified clean-up)\n"
+               "          [--rational keep|approximate]\n"
                "  history add RESULTS_DIR... --db HISTORY.sqlite   (list, upgrade)\n"
                "  dashboard --db HISTORY.sqlite --out SITE [--baseline COMMIT] [--fail-on-regression PCT]\n"
                "exit codes: 0 ok, 1 mesh invalid/undecided (verify), 2 usage, 3 invalid input,\n"

@@ -169,3 +169,79 @@ TEST_F(CleanCli, BadInputRefused) {
   EXPECT_EQ(empty.code, 3) << empty.output;
   EXPECT_FALSE(fs::exists(path("o.json")));
 }
+
+TEST_F(CleanCli, RationalArcsApproximatedMeshedAndCertified) {
+  // A circle (four quarter arcs) and a path closed by a half-circle arc
+  // (two pieces): six rational quadratics, all replaced by cubic chains.
+  const std::string svg = write("arcs.svg",
+      "<svg xmlns='http://www.w3.org/2000/svg'><circle cx='20' cy='0' r='5'/>"
+      "<path d='M 0 0 L 10 0 A 5 5 0 0 1 0 0 Z'/></svg>");
+  const CliRun r = run("clean " + svg + " -o " + path("a.json") + " --log " + path("a.log") + " --rational approximate");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("6 x rational_approximated"), std::string::npos) << r.output;
+  const auto log = nlohmann::json::parse(slurp(path("a.log")));
+  EXPECT_EQ(log["counts"]["rational_approximated"], 6);
+  EXPECT_EQ(log["input_check_after"], "passed");
+  // The tolerance: 2^-20 of the input's size (the control points' box, 25 wide).
+  const double tol = 25.0 / (1 << 20);
+  int approximated = 0;
+  for (const auto& c : log["changes"]) {
+    if (c["kind"] != "rational_approximated") continue;
+    ++approximated;
+    EXPECT_EQ(c["step"], "approximate");
+    EXPECT_GT(c["displacement_bound"].get<double>(), 0);
+    EXPECT_LE(c["displacement_bound"].get<double>(), tol);
+  }
+  EXPECT_EQ(approximated, 6);
+  const auto out = nlohmann::json::parse(slurp(path("a.json")));
+  for (const auto& c : out["curves"]) {
+    EXPECT_FALSE(c.contains("weights")) << c.dump();
+    EXPECT_LE(c["poles"].size(), 4u);
+  }
+  const CliRun m = run("mesh " + path("a.json") + " -o " + path("m.json") + " --backend exact");
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(run("verify " + path("m.json") + " --curves " + path("a.json")).code, 0);
+  const CliRun mf = run("mesh " + path("a.json") + " -o " + path("mf.json") + " --backend float");
+  if (mf.code == 0)
+    EXPECT_EQ(run("verify " + path("mf.json") + " --curves " + path("a.json") + " --conformance rounded").code, 0);
+  else EXPECT_EQ(mf.code, 4) << "a meshing step may fail on float, the input never: " << mf.output;
+  // Kept (the default): the rational arcs stay, the same as --rational keep byte for byte.
+  ASSERT_EQ(run("clean " + svg + " -o " + path("k1.json")).code, 0);
+  ASSERT_EQ(run("clean " + svg + " -o " + path("k2.json") + " --rational keep").code, 0);
+  EXPECT_EQ(slurp(path("k1.json")), slurp(path("k2.json")));
+  int rational = 0;
+  const auto kept = nlohmann::json::parse(slurp(path("k1.json")));
+  for (const auto& c : kept["curves"]) rational += c.contains("weights");
+  EXPECT_EQ(rational, 6);
+}
+
+TEST_F(CleanCli, RationalKeepIsTheDefaultAndLeavesAFixtureUnchanged) {
+  const std::string fx = std::string(BGUARD_SOURCE_DIR) + "/tests/fixtures/rational_hole_near_arc.json";
+  ASSERT_EQ(run("clean " + fx + " -o " + path("d.json") + " --log " + path("d.log")).code, 0);
+  ASSERT_EQ(run("clean " + fx + " -o " + path("k.json") + " --rational keep").code, 0);
+  EXPECT_EQ(slurp(path("d.json")), slurp(path("k.json")));
+  EXPECT_TRUE(nlohmann::json::parse(slurp(path("d.log")))["changes"].empty());
+  // The fixture passes the check, so its curves come back as they are: the arc with weights 1, 10, 1.
+  const auto in = nlohmann::json::parse(slurp(fx)), out = nlohmann::json::parse(slurp(path("k.json")));
+  ASSERT_EQ(in["curves"].size(), out["curves"].size());
+  for (std::size_t i = 0; i < in["curves"].size(); ++i) {
+    EXPECT_EQ(in["curves"][i]["id"], out["curves"][i]["id"]);
+    EXPECT_EQ(in["curves"][i]["poles"], out["curves"][i]["poles"]);
+    EXPECT_EQ(in["curves"][i].value("weights", nlohmann::json()), out["curves"][i].value("weights", nlohmann::json()));
+  }
+  // Approximated: no weights left, certified by the clean-up's own check.
+  const CliRun a = run("clean " + fx + " -o " + path("a.json") + " --rational approximate");
+  ASSERT_EQ(a.code, 0) << a.output;
+  const auto approximated = nlohmann::json::parse(slurp(path("a.json")));
+  EXPECT_FALSE(approximated["curves"].empty());
+  for (const auto& c : approximated["curves"]) EXPECT_FALSE(c.contains("weights"));
+}
+
+TEST_F(CleanCli, RationalOptionUsageErrors) {
+  const std::string fx = std::string(BGUARD_SOURCE_DIR) + "/tests/fixtures/rational_hole_near_arc.json";
+  const CliRun bogus = run("clean " + fx + " -o " + path("o.json") + " --rational bogus");
+  EXPECT_EQ(bogus.code, 2);
+  EXPECT_NE(bogus.output.find("--rational needs keep or approximate"), std::string::npos) << bogus.output;
+  EXPECT_EQ(run("clean " + fx + " -o " + path("o.json") + " --rational").code, 2);
+  EXPECT_FALSE(fs::exists(path("o.json")));
+}
