@@ -3,7 +3,7 @@
 // bguard gen --list
 // bguard gen --stats DIR
 // bguard gen clipart --source openclipart|DIR --out DIR [--jobs N] [--limit K] [--timeout S] [--memory BYTES]
-//                   [--time-budget S]
+//                   [--time-budget S] [--arcs keep|approximate]
 // bguard gen clipart-like --out DIR [--count N] [--seed S] [--curves N] [--jobs J]
 // Exit codes (core/errors.hpp): 0 ok; 2 usage; 3 invalid manifest/instance
 // (--stats); 5 I/O error; 6 internal error (a generator's budget ran out).
@@ -31,7 +31,7 @@ int usage(const char* why) {
                "usage: bguard gen DATASET --out DIR [--count K] [--seed S] [--degree n] [--curves N]\n"
                "                  [--rational] [--size W] [--jobs J] [--quiet]\n"
                "       bguard gen clipart --source openclipart|DIR --out DIR [--jobs N] [--limit K]\n"
-               "                  [--timeout S] [--memory BYTES] [--time-budget S]\n"
+               "                  [--timeout S] [--memory BYTES] [--time-budget S] [--arcs keep|approximate]\n"
                "       bguard gen clipart-like --out DIR [--count N] [--seed S] [--curves N] [--jobs J]\n"
                "       bguard gen --list\n"
                "       bguard gen --stats DIR\n"
@@ -81,6 +81,9 @@ int run_gen_clipart(int argc, char** argv) {
       const auto k = value() ? parse_count(v, 1, 10000000) : std::nullopt;
       if (!k) return usage("--time-budget needs seconds");
       opt.time_budget_s = double(*k);
+    } else if (a == "--arcs") {
+      if (!value() || (v != "keep" && v != "approximate")) return usage("--arcs needs keep or approximate");
+      opt.arcs = v == "keep" ? clean::RationalMode::keep : clean::RationalMode::approximate;
     } else if (a == "--quiet") {
       opt.progress = false;
     } else {

@@ -81,6 +81,7 @@ json row_json(const ClipartRow& r) {
   e["curves_in"] = r.curves_in;
   e["curves_out"] = r.curves_out;
   e["rational_out"] = r.rational_out;
+  if (r.approximated_arcs) e["approximated_arcs"] = r.approximated_arcs;
   e["degrees"] = r.degrees;
   e["changes"] = r.changes;
   e["violations_before"] = r.violations_before;
@@ -101,6 +102,7 @@ ClipartRow row_from_json(const json& e) {
   r.curves_in = e.value("curves_in", std::size_t(0));
   r.curves_out = e.value("curves_out", std::size_t(0));
   r.rational_out = e.value("rational_out", std::size_t(0));
+  r.approximated_arcs = e.value("approximated_arcs", std::size_t(0));
   r.degrees = e.value("degrees", std::vector<std::size_t>{});
   r.changes = e.value("changes", std::map<std::string, std::size_t>{});
   r.violations_before = e.value("violations_before", std::map<std::string, std::size_t>{});
@@ -173,7 +175,7 @@ std::vector<std::string> list_svg_files(const std::string& dir) {
   return out;
 }
 
-ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path) {
+ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path, clean::RationalMode arcs) {
   ClipartRow row;
   row.source = svg;
   const auto t0 = Clock::now();
@@ -188,8 +190,11 @@ ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_p
     const clean::SvgCleanInput in = clean::read_svg_for_clean(svg);
     for (const auto& [kind, e] : in.notes.kinds) row.notes[kind] = e.count;
     row.curves_in = in.set.curves.size();
-    const clean::CleanResult r = clean::clean_curves(in.set, in.loops, in.rules);
+    clean::CleanOptions co;
+    co.rational = arcs;
+    const clean::CleanResult r = clean::clean_curves(in.set, in.loops, in.rules, co);
     row.changes = r.counts;
+    if (const auto it = r.counts.find("rational_approximated"); it != r.counts.end()) row.approximated_arcs = it->second;
     row.violations_before = r.violations_before;
     if (!r.passes_after) {
       // clean_curves guarantees the check by construction (clean/clean.hpp).
@@ -317,7 +322,7 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
         ::setrlimit(RLIMIT_CORE, &core);
         int code = 0;
         try {
-          ClipartRow row = convert_clipart_file(files[i], (stage / (names[i] + ".json")).string());
+          ClipartRow row = convert_clipart_file(files[i], (stage / (names[i] + ".json")).string(), opt.arcs);
           if (row.status == "ok") row.file = names[i] + ".json";
           write_file_atomically((rows_dir / (names[i] + ".json")).string(), row_json(row).dump() + "\n");
         } catch (const std::bad_alloc&) {
@@ -381,6 +386,12 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
       (rational ? s.rational : s.polynomial) += 1;
       json e = {{"file", fs::path(r.file).filename().string()}, {"source", r.source}, {"curves", r.curves_out},
                 {"degrees", r.degrees}, {"rational", rational}, {"domain", "closed"}};
+      if (r.approximated_arcs) {
+        // Polynomial only because its arcs were approximated (within the clean-up's tolerance).
+        e["approximated_arcs"] = r.approximated_arcs;
+        ++s.approximated_instances;
+        s.approximated_arcs += r.approximated_arcs;
+      }
       (rational ? rat : poly).push_back(std::move(e));
     } else if (r.status == "not_started") {
       ++s.not_started;
@@ -417,7 +428,11 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
     m["instances"] = inst;
     write_file_atomically((out / sub / "manifest.json").string(), m.dump(1) + "\n");
   };
-  sub_manifest("poly", "clipart-poly", poly, "openclipart files, cleaned; every curve polynomial (BG Table 2, mu table)");
+  sub_manifest("poly", "clipart-poly", poly,
+               opt.arcs == clean::RationalMode::keep
+                   ? "openclipart files, cleaned; every curve polynomial (BG Table 2, mu table)"
+                   : "openclipart files, cleaned; every curve polynomial (BG Table 2, mu table); arcs approximated "
+                     "by cubics within the clean-up's tolerance where an instance says approximated_arcs");
   sub_manifest("rational", "clipart-rational", rat,
                "openclipart files, cleaned; some curves rational (arcs kept rational: the RBG constructions)");
   json m;
@@ -427,12 +442,15 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
   m["generator"] = "bguard gen clipart";
   m["limits"] = {{"timeout_s", opt.timeout_s}, {"memory_bytes", opt.memory_bytes}, {"jobs", jobs},
                  {"time_budget_s", opt.time_budget_s}, {"limit", opt.limit}};
+  m["arcs"] = opt.arcs == clean::RationalMode::keep ? "keep" : "approximate";
   m["summary"] = {{"files", s.files},
                   {"ok", s.ok},
                   {"rejected", s.rejected},
                   {"not_started", s.not_started},
                   {"polynomial", s.polynomial},
                   {"rational", s.rational},
+                  {"approximated_instances", s.approximated_instances},
+                  {"approximated_arcs", s.approximated_arcs},
                   {"curves_in", s.curves_in},
                   {"curves_out", s.curves_out},
                   {"rejected_by_reason", s.rejected_by_reason},
@@ -455,6 +473,11 @@ std::string clipart_summary_text(const ClipartSummary& s) {
                 "curves: %zu imported -> %zu after the clean-up\n",
                 s.files, s.ok, s.polynomial, s.rational, s.rejected, s.curves_in, s.curves_out);
   t += buf;
+  if (s.approximated_instances) {
+    std::snprintf(buf, sizeof buf, "arcs approximated by cubics: %zu arcs in %zu polynomial instances\n",
+                  s.approximated_arcs, s.approximated_instances);
+    t += buf;
+  }
   if (s.not_started) {
     std::snprintf(buf, sizeof buf, "not started (time budget spent): %zu files\n", s.not_started);
     t += buf;

@@ -36,6 +36,11 @@ struct ClipartOptions {
   /// fixed pseudo-random order (FNV-1a of the path), so those converted are
   /// a uniform sample of the corpus, the same on every machine.
   double time_budget_s = 0;
+  /// Arcs (rational curves): kept (the file goes to rational/) or
+  /// approximated by polynomial cubics with a proven bound within the
+  /// clean-up's tolerance (clean/approximate_rational.hpp; the file goes to
+  /// poly/ and its rows say how many curves were approximated).
+  clean::RationalMode arcs = clean::RationalMode::keep;
 };
 
 /// One file's outcome (a manifest row).
@@ -46,6 +51,7 @@ struct ClipartRow {
   std::string reason_class;        ///< rejected: short reason (grouped in the summary)
   std::string reason;              ///< rejected: the full message (file, element, why)
   std::size_t curves_in = 0, curves_out = 0, rational_out = 0;
+  std::size_t approximated_arcs = 0;  ///< rational curves replaced by cubic chains (ClipartOptions::arcs)
   std::vector<std::size_t> degrees;
   std::map<std::string, std::size_t> changes;            ///< clean-up changes by kind
   std::map<std::string, std::size_t> violations_before;  ///< Sec. 3.1 check of the imported curves, by kind
@@ -59,6 +65,8 @@ struct ClipartRow {
 
 struct ClipartSummary {
   std::size_t files = 0, ok = 0, rejected = 0, not_started = 0, curves_in = 0, curves_out = 0, polynomial = 0, rational = 0;
+  /// approximate: the polynomial instances with approximated arcs, and those arcs.
+  std::size_t approximated_instances = 0, approximated_arcs = 0;
   std::map<std::string, std::size_t> rejected_by_reason, changes_by_kind, notes_by_kind;
   double median_ms = 0, p99_ms = 0, max_ms = 0, total_s = 0;
   double cpu_median_ms = 0, cpu_p99_ms = 0, cpu_max_ms = 0, cpu_total_s = 0;  ///< the same in CPU time (cpu_ms)
@@ -75,7 +83,8 @@ std::vector<std::string> list_svg_files(const std::string& dir);
 /// Converts and cleans one SVG file in this process (no limits beyond the
 /// import's own); `out_path` receives the cleaned curves when the file is
 /// accepted. Never throws for bad input: the row says why.
-ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path);
+ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path,
+                                clean::RationalMode arcs = clean::RationalMode::keep);
 
 /// Converts every file of opt.source_dir into opt.out_dir: instances in
 /// `poly/` (every curve polynomial: BG's Table 2 and mu table) and

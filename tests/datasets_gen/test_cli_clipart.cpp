@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -83,6 +84,10 @@ TEST(GenClipartCli, GoodAndBadFilesBecomeRows) {
   const auto rat = nlohmann::json::parse(bguard::read_file((out / "rational" / "manifest.json").string()));
   ASSERT_EQ(rat["instances"].size(), 1u);
   EXPECT_EQ(rat["instances"][0]["rational"], true);
+  // Arcs kept (the default): nothing approximated.
+  EXPECT_EQ(m["arcs"], "keep");
+  EXPECT_EQ(m["summary"]["approximated_arcs"], 0u);
+  EXPECT_FALSE(rat["instances"][0].contains("approximated_arcs"));
   // Every written instance meshes and is certified (exact).
   for (const char* f : {"poly/squares.json", "poly/squares_2.json", "rational/circle.json"}) {
     const CmdResult mr = run("mesh " + (out / f).string() + " -o " + (out / "m.json").string() + " --backend exact");
@@ -94,7 +99,61 @@ TEST(GenClipartCli, GoodAndBadFilesBecomeRows) {
   fs::remove_all(out);
 }
 
+TEST(GenClipartCli, ArcsApproximatedBecomePolynomialInstances) {
+  const fs::path src = tmp("arcsrc"), out = tmp("arcout");
+  write(src / "circle.svg", std::string(kHead) + "<circle cx='0' cy='0' r='5'/></svg>");
+  write(src / "door.svg", std::string(kHead) + "<path d='M 0 0 L 10 0 A 5 5 0 0 1 0 0 Z'/></svg>");
+  write(src / "square.svg", std::string(kHead) + "<rect x='1' y='1' width='2' height='3'/></svg>");
+  const CmdResult r = run("gen clipart --source " + src.string() + " --out " + out.string() +
+                          " --jobs 2 --quiet --arcs approximate");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("files: 3; converted and cleaned: 3 (3 polynomial, 0 with rational arcs); rejected: 0"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("arcs approximated by cubics: 6 arcs in 2 polynomial instances"), std::string::npos)
+      << r.output;
+  const auto m = nlohmann::json::parse(bguard::read_file((out / "manifest.json").string()));
+  EXPECT_EQ(m["arcs"], "approximate");
+  EXPECT_EQ(m["summary"]["polynomial"], 3u);
+  EXPECT_EQ(m["summary"]["rational"], 0u);
+  EXPECT_EQ(m["summary"]["approximated_instances"], 2u);
+  EXPECT_EQ(m["summary"]["approximated_arcs"], 6u);
+  EXPECT_EQ(m["summary"]["changes_by_kind"]["rational_approximated"], 6u);
+  std::map<std::string, std::size_t> rows;
+  for (const auto& e : m["files"]) {
+    EXPECT_EQ(e["status"], "ok") << e.dump();
+    EXPECT_EQ(e["rational_out"], 0u);
+    rows[fs::path(e["source"].get<std::string>()).filename().string()] = e.value("approximated_arcs", std::size_t(0));
+  }
+  EXPECT_EQ(rows["circle.svg"], 4u);
+  EXPECT_EQ(rows["door.svg"], 2u);
+  EXPECT_EQ(rows["square.svg"], 0u);
+  const auto poly = nlohmann::json::parse(bguard::read_file((out / "poly" / "manifest.json").string()));
+  ASSERT_EQ(poly["instances"].size(), 3u);
+  std::map<std::string, std::size_t> inst;
+  for (const auto& e : poly["instances"]) {
+    EXPECT_EQ(e["rational"], false);
+    inst[e["file"].get<std::string>()] = e.value("approximated_arcs", std::size_t(0));
+  }
+  EXPECT_EQ(inst["circle.json"], 4u);
+  EXPECT_EQ(inst["door.json"], 2u);
+  EXPECT_EQ(inst["square.json"], 0u);
+  const auto rat = nlohmann::json::parse(bguard::read_file((out / "rational" / "manifest.json").string()));
+  EXPECT_TRUE(rat["instances"].empty());
+  for (const char* f : {"poly/circle.json", "poly/door.json"}) {
+    const auto c = nlohmann::json::parse(bguard::read_file((out / f).string()));
+    for (const auto& k : c["curves"]) EXPECT_FALSE(k.contains("weights")) << f;
+    const CmdResult mr = run("mesh " + (out / f).string() + " -o " + (out / "m.json").string() + " --backend exact");
+    ASSERT_EQ(mr.code, 0) << f << ": " << mr.output;
+    const CmdResult vr = run("verify " + (out / "m.json").string() + " --curves " + (out / f).string());
+    EXPECT_EQ(vr.code, 0) << f << ": " << vr.output;
+  }
+  fs::remove_all(src);
+  fs::remove_all(out);
+}
+
 TEST(GenClipartCli, UsageErrors) {
+  EXPECT_EQ(run("gen clipart --source /tmp --out /tmp/x --arcs bogus").code, 2);
+  EXPECT_EQ(run("gen clipart --source /tmp --out /tmp/x --arcs").code, 2);
   EXPECT_EQ(run("gen clipart --out /tmp/x").code, 2);
   EXPECT_EQ(run("gen clipart --source openclipart").code, 2);
   EXPECT_EQ(run("gen clipart --source /nonexistent/dir --out " + tmp("none").string()).code, 5);
