@@ -65,6 +65,9 @@ struct CubicChain {
 /// curve first, each piece whose proven bound exceeds tol bisected exactly
 /// (homogeneous de Casteljau at 1/2, RBG eqs. 2-3) and retried, up to
 /// `max_depth` levels; ok is false when a piece at that depth still misses tol.
+/// Computed on the integral homogeneous form (no gcd while bisecting); every
+/// piece is hermite_cubic() of the exact sub-curve, and its bound is
+/// squared_approximation_bound() of it, exactly (the .cpp says why).
 CubicChain approximate_by_cubics(const HomogeneousCurve& h, const Rational& tol, int max_depth = 30);
 
 /// The step: every live rational curve (weights not all equal) is replaced

@@ -193,6 +193,35 @@ TEST(ApproximateRational, NoChainIsCoarserThanNeeded) {
   }
 }
 
+TEST(ApproximateRational, IntegralPathAgreesWithTheRationalDefinitions) {
+  // approximate_by_cubics() works on integers; every piece must be
+  // hermite_cubic() of the exact sub-curve (restrict_to, rational de
+  // Casteljau) and the chain's bound the largest squared_approximation_bound()
+  // of them, exactly.
+  const InputCurve arcs[] = {
+      quarter(P2(q("1/3"), q("-7/5")), 3, 1, "q"),
+      curve({P2(Q(0), Q(0)), P2(Q(2), Q(3)), P2(Q(5), Q(1))}, {Q(1), q("1/4"), Q(1)}, "ge"),
+      curve({P2(Q(0), Q(0)), P2(q("1/2"), Q(2)), P2(Q(2), Q(2)), P2(Q(3), Q(0))}, {Q(2), q("1/3"), Q(5), Q(1)}, "cubic")};
+  for (const InputCurve& c : arcs) {
+    SCOPED_TRACE(c.id);
+    const HomogeneousCurve h = homogeneous(c);
+    const Q tol = pow2(-16) * box_size(h);
+    const CubicChain ch = approximate_by_cubics(h, tol);
+    expect_chain_on_curve(h, ch);
+    EXPECT_GT(ch.pieces.size(), 1u);
+    Q worst = 0;
+    for (std::size_t k = 0; k < ch.pieces.size(); ++k) {
+      const HomogeneousCurve sub = restrict_to(h, ch.breaks[k], ch.breaks[k + 1]);
+      EXPECT_EQ(ch.pieces[k], hermite_cubic(sub)) << "piece " << k;
+      const Q b2 = squared_approximation_bound(sub, ch.pieces[k]);
+      EXPECT_LE(b2, tol * tol);
+      worst = std::max(worst, b2);
+    }
+    EXPECT_EQ(ch.bound_squared, worst);
+    expect_samples_within(h, ch, tol);
+  }
+}
+
 TEST(ApproximateRational, TighterToleranceGivesMorePieces) {
   const HomogeneousCurve h = homogeneous(quarter(P2(Q(0), Q(0)), 1, 0, "q"));
   std::size_t last = 0;
