@@ -161,8 +161,22 @@ void approximate_rational_curves(Work& w) {
     if (!w.pieces[k].alive || w.pieces[k].curve.is_polynomial()) continue;
     const HomogeneousCurve h = restricted(w.pieces[k].curve);
     if (is_point(h)) continue;  // step 1 drops it
-    const CubicChain chain = approximate_by_cubics(h, tol, w.opt.approximation_max_depth);
     const std::string deg = std::to_string(h.degree());
+    if (is_straight_monotone(h)) {
+      // Collinear control points, monotone along the chord: the trace is
+      // exactly the segment (curve_ops.hpp), so the line is the same point
+      // set (Hausdorff distance 0), only parametrised differently.
+      const InputCurve& in = w.pieces[k].curve;
+      const std::size_t line = w.add(make_line(first_point(h), last_point(h), in.id + "/1", in.role), w.pieces[k].source);
+      Change c = w.change("approximate", "rational_approximated", k,
+                          "rational curve of degree " + deg + " with collinear control points, monotone along its "
+                          "chord: the trace is exactly the segment between its ends, written as 1 line (same trace)");
+      c.displacement = 0.0;
+      w.note(c);
+      w.replace(k, {{line, false}});
+      continue;
+    }
+    const CubicChain chain = approximate_by_cubics(h, tol, w.opt.approximation_max_depth);
     if (!chain.ok) {
       Change c = w.change("approximate", "rational_approximation_rejected", k,
                           "rational curve of degree " + deg + ": no chain of cubic Hermite pieces of parameter length "

@@ -75,7 +75,9 @@ CubicChain approximate_by_cubics(const HomogeneousCurve& h, const Rational& tol,
 /// the number of pieces in the reason and the proven bound as the
 /// displacement), or rejected when the depth cap is reached
 /// (`rational_approximation_rejected`, dropped). Curves whose control points
-/// all coincide are left to step 1. Does nothing unless
+/// all coincide are left to step 1; a curve whose control points are
+/// collinear and monotone along the chord is its chord exactly (the same
+/// trace: `rational_approximated` as 1 line, displacement 0). Does nothing unless
 /// w.opt.rational == RationalMode::approximate.
 void approximate_rational_curves(Work& w);
 

@@ -385,6 +385,26 @@ TEST(ApproximateRational, CircleAndEllipseWithLinesCleanedAndMeshed) {
   EXPECT_TRUE(meshes_and_certified<FloatBackend>(r.set, true));  // float too (rounded conformance)
 }
 
+TEST(ApproximateRational, StraightRationalCurveBecomesItsSegment) {
+  // A rational quadratic on a line, monotone: the trace is the segment, so
+  // it becomes that line exactly (bound 0); a triangle closes the domain.
+  CurveSet s;
+  s.source = "straight.json";
+  s.format = "bguard-curves";
+  s.domain = DomainMode::closed;
+  s.curves = {curve({P2(Q(0), Q(0)), P2(Q(1), Q(0)), P2(Q(4), Q(0))}, {Q(1), Q(3), q("1/2")}, "straight"),
+              curve({P2(Q(4), Q(0)), P2(Q(0), Q(3))}, {}, "b"), curve({P2(Q(0), Q(3)), P2(Q(0), Q(0))}, {}, "c")};
+  const CleanResult r = clean_curves(s, find_input_loops(s), {FillRule::nonzero}, approximate());
+  ASSERT_TRUE(r.passes_after);
+  EXPECT_EQ(count(r, "rational_approximated"), 1u);
+  ASSERT_EQ(r.log.size(), 1u);
+  EXPECT_EQ(*r.log[0].displacement, 0.0);
+  ASSERT_EQ(r.set.curves.size(), 3u);
+  EXPECT_EQ(r.set.curves[0].poles, (std::vector<P2>{P2(Q(0), Q(0)), P2(Q(4), Q(0))}));
+  EXPECT_TRUE(r.set.curves[0].weights.empty());
+  EXPECT_EQ(r.set.curves[0].id, "straight/1");
+}
+
 TEST(ApproximateRational, KeepLeavesRationalCurvesUntouched) {
   const CurveSet in = circle_set(P2(Q(0), Q(0)), 5);
   const CleanResult keep = clean_curves(in, find_input_loops(in), {FillRule::nonzero});
