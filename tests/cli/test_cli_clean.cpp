@@ -198,6 +198,12 @@ TEST_F(CleanCli, RationalArcsApproximatedMeshedAndCertified) {
     EXPECT_FALSE(c.contains("weights")) << c.dump();
     EXPECT_LE(c["poles"].size(), 4u);
   }
+  // Cleaning the result again (still approximate) changes nothing: it is polynomial and clean.
+  const CliRun again = run("clean " + path("a.json") + " -o " + path("a2.json") + " --log " + path("a2.log") +
+                           " --rational approximate");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(slurp(path("a2.json")), slurp(path("a.json")));
+  EXPECT_TRUE(nlohmann::json::parse(slurp(path("a2.log")))["changes"].empty());
   const CliRun m = run("mesh " + path("a.json") + " -o " + path("m.json") + " --backend exact");
   ASSERT_EQ(m.code, 0) << m.output;
   EXPECT_EQ(run("verify " + path("m.json") + " --curves " + path("a.json")).code, 0);
