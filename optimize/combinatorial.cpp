@@ -86,8 +86,10 @@ RemeshResult remesh(const Mesh<Rational>& input, const CurveSet& curves, const R
     if (opt.geometric.iterations > 0) {
       try {
         MeshModel model(mesh, curves, mo);
-        const GeometricStats g = opt.newton ? optimize_geometry_newton(model, opt.geometric)
-                                            : optimize_geometry_ceres(model, opt.geometric);
+        GeometricOptions go = opt.geometric;  // the stats keep the first start and the last end (add())
+        go.objective_before = it == 0;
+        go.objective_after = it + 1 == opt.iterations;
+        const GeometricStats g = opt.newton ? optimize_geometry_newton(model, go) : optimize_geometry_ceres(model, go);
         add(st.geometric, g, it == 0);
         if (g.reverted) {
           r.reason = "geometric optimisation: the final state failed re-certification (reverted)";

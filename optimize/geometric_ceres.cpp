@@ -117,7 +117,7 @@ EnergyFigures energy_figures(const MeshModel& model) {
 GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions& opt) {
   GeometricStats st;
   const auto t0 = Clock::now();
-  st.objective_before = energy_figures(model).objective;
+  if (opt.objective_before) st.objective_before = energy_figures(model).objective;
   const BasisTable B = basis_table(model.degree(), energy_rule(model.degree(), kLatticeWeight));
   MeshModel::BlockValues scratch = model.current();
   const EnclosureCache cache(model);
@@ -247,7 +247,7 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   st.reverted = !certify_all(model, model.current(), st.certify, &cache);
   if (st.reverted)
     for (std::size_t b = 0; b < start.size(); ++b) model.blocks()[b].value = start[b];
-  st.objective_after = energy_figures(model).objective;
+  if (opt.objective_after) st.objective_after = energy_figures(model).objective;
   st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return st;
 }

@@ -21,6 +21,10 @@ struct GeometricOptions {
   int iterations = 50;                ///< Ceres iterations (--iterations)
   double function_tolerance = 1e-9;   ///< relative decrease of the objective that ends the solve
   bool progress = false;              ///< one line per iteration on stderr
+  /// Evaluate the objective before / after (GeometricStats): a pass over all
+  /// elements each, for the stats only; the remeshing reports the first
+  /// phase's start and the last phase's end and skips the others.
+  bool objective_before = true, objective_after = true;
 };
 
 struct GeometricStats {
