@@ -66,6 +66,10 @@ MeshModel::MeshModel(const Mesh<Rational>& mesh, const CurveSet& curves, const M
   // Edges, shared control points (C0: BG Sec. 3.4 "Shared edges").
   std::map<std::pair<std::int64_t, std::int64_t>, int> edge_id;
   tris_.resize(mesh.triangles.size());
+  // mpq_class's move is not noexcept, so a growing vector of EdgeVar (or
+  // Block) copies every rational it holds; reserve the bound instead
+  // (callgrind, C 100 optimisation: the copies were 1 % of all instructions).
+  edges_.reserve(3 * mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
@@ -274,7 +278,8 @@ MeshModel::MeshModel(const Mesh<Rational>& mesh, const CurveSet& curves, const M
     }
   }
 
-  // Parameter blocks.
+  // Parameter blocks (at most one per vertex, edge and face).
+  blocks_.reserve(verts_.size() + edges_.size() + mesh.triangles.size());
   auto add_block = [&](std::vector<Rational> vals) {
     Block b;
     for (auto& v : vals) {
