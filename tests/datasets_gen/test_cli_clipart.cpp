@@ -29,6 +29,15 @@ fs::path tmp(const std::string& tag) {
 }
 void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 const char* kHead = "<svg xmlns='http://www.w3.org/2000/svg' xmlns:xlink='http://www.w3.org/1999/xlink'>";
+/// Instance `file` of the output `out` meshes on the exact backend and the
+/// verifier certifies the mesh.
+void expect_certified_mesh(const fs::path& out, const std::string& file) {
+  const CmdResult mr = run("mesh " + (out / file).string() + " -o " + (out / "m.json").string() + " --backend exact");
+  ASSERT_EQ(mr.code, 0) << file << ": " << mr.output;
+  const CmdResult vr = run("verify " + (out / "m.json").string() + " --curves " + (out / file).string());
+  EXPECT_EQ(vr.code, 0) << file << ": " << vr.output;
+}
+
 }  // namespace
 
 TEST(GenClipartCli, GoodAndBadFilesBecomeRows) {
@@ -89,12 +98,7 @@ TEST(GenClipartCli, GoodAndBadFilesBecomeRows) {
   EXPECT_EQ(m["summary"]["approximated_arcs"], 0u);
   EXPECT_FALSE(rat["instances"][0].contains("approximated_arcs"));
   // Every written instance meshes and is certified (exact).
-  for (const char* f : {"poly/squares.json", "poly/squares_2.json", "rational/circle.json"}) {
-    const CmdResult mr = run("mesh " + (out / f).string() + " -o " + (out / "m.json").string() + " --backend exact");
-    ASSERT_EQ(mr.code, 0) << f << ": " << mr.output;
-    const CmdResult vr = run("verify " + (out / "m.json").string() + " --curves " + (out / f).string());
-    EXPECT_EQ(vr.code, 0) << f << ": " << vr.output;
-  }
+  for (const char* f : {"poly/squares.json", "poly/squares_2.json", "rational/circle.json"}) expect_certified_mesh(out, f);
   fs::remove_all(src);
   fs::remove_all(out);
 }
@@ -142,10 +146,7 @@ TEST(GenClipartCli, ArcsApproximatedBecomePolynomialInstances) {
   for (const char* f : {"poly/circle.json", "poly/door.json"}) {
     const auto c = nlohmann::json::parse(bguard::read_file((out / f).string()));
     for (const auto& k : c["curves"]) EXPECT_FALSE(k.contains("weights")) << f;
-    const CmdResult mr = run("mesh " + (out / f).string() + " -o " + (out / "m.json").string() + " --backend exact");
-    ASSERT_EQ(mr.code, 0) << f << ": " << mr.output;
-    const CmdResult vr = run("verify " + (out / "m.json").string() + " --curves " + (out / f).string());
-    EXPECT_EQ(vr.code, 0) << f << ": " << vr.output;
+    expect_certified_mesh(out, f);
   }
   fs::remove_all(src);
   fs::remove_all(out);
