@@ -24,6 +24,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,16 @@ class CompressedElementCost : public ceres::CostFunction {
     set_num_residuals(cols_ + 1);
     analytic_ = analytic && energy_ && !energy_->model->rational() &&
                 2 * energy_->basis->per < std::size_t(rows_) && cols_ <= int(2 * energy_->basis->per);
+    if (analytic_) {
+      // S depends on the variables only through a sliding vertex's curve
+      // parameter (its position and its curve edges' restrictions); every
+      // other variable moves the net linearly (free points, side vertices,
+      // straight sides, affine faces). Without one, S is computed once.
+      const MeshModel& m = *energy_->model;
+      s_constant_ = true;
+      for (const auto v : m.input().triangles[energy_->t])
+        if (m.vertices()[std::size_t(v)].kind == VertexKind::on_curve) s_constant_ = false;
+    }
   }
 
   /// Whether compression removes rows (m + 1 < 2K).
@@ -127,20 +138,50 @@ class CompressedElementCost : public ceres::CostFunction {
       jptr[b] = jp[b].data();
     }
     X.resize(P), Y.resize(P), x.resize(P), y.resize(P);
-    S.setZero(long(P2), long(P2));  // max size (m <= 2P): no reallocation per element
-    for (int c0 = 0; c0 < std::max(active, 1); c0 += 4) {
-      for (std::size_t b = 0; b < sizes.size(); ++b)
-        for (int i = 0; i < sizes[b]; ++i) {
-          J4 v(params[b][i]);
-          const int d = col_of[b] < 0 ? -1 : col_of[b] + i - c0;
-          if (d >= 0 && d < 4) v.v[d] = 1.0;
-          jp[b][std::size_t(i)] = v;
+    // S's nonzeros per variable column: (net coordinate, value).
+    thread_local std::vector<std::vector<std::pair<int, double>>> cols;
+    cols.resize(std::size_t(active));
+    auto jets = [&](const std::vector<int>& first, int ncols) {
+      // Columns [c0, c0 + 4) seeded in the blocks whose first column is first[b] (-1: held).
+      S.setZero(long(P2), long(P2));  // max size (ncols <= 2P): no reallocation per element
+      for (int c0 = 0; c0 < std::max(ncols, 1); c0 += 4) {
+        for (std::size_t b = 0; b < sizes.size(); ++b)
+          for (int i = 0; i < sizes[b]; ++i) {
+            J4 v(params[b][i]);
+            const int d = first[b] < 0 ? -1 : first[b] + i - c0;
+            if (d >= 0 && d < 4) v.v[d] = 1.0;
+            jp[b][std::size_t(i)] = v;
+          }
+        E.net(jptr.data(), X.data(), Y.data(), static_cast<J4*>(nullptr));
+        for (std::size_t q = 0; q < P; ++q) {
+          for (int d = 0; d < 4 && c0 + d < ncols; ++d) S(long(q), c0 + d) = X[q].v[d], S(long(P + q), c0 + d) = Y[q].v[d];
+          x[q] = X[q].a, y[q] = Y[q].a;
         }
-      E.net(jptr.data(), X.data(), Y.data(), static_cast<J4*>(nullptr));
-      for (std::size_t q = 0; q < P; ++q) {
-        for (int d = 0; d < 4 && c0 + d < active; ++d) S(long(q), c0 + d) = X[q].v[d], S(long(P + q), c0 + d) = Y[q].v[d];
-        x[q] = X[q].a, y[q] = Y[q].a;
       }
+    };
+    auto nonzeros = [&](int c, std::vector<std::pair<int, double>>& out) {
+      out.clear();
+      for (long q = 0; q < long(P2); ++q)
+        if (S(q, c) != 0.0) out.emplace_back(int(q), S(q, c));
+    };
+    if (s_constant_) {
+      if (!s_cached_) {  // every block's columns, once (held blocks included)
+        std::vector<int> all(sizes.size());
+        int total = 0;
+        for (std::size_t b = 0; b < sizes.size(); ++b) all[b] = total, total += sizes[b];
+        jets(all, total);
+        s_cols_.resize(std::size_t(total));
+        for (int c = 0; c < total; ++c) nonzeros(c, s_cols_[std::size_t(c)]);
+        s_cached_ = true;
+      } else {
+        E.net(params, x.data(), y.data(), static_cast<double*>(nullptr));
+      }
+      for (std::size_t b = 0, g = 0; b < sizes.size(); g += std::size_t(sizes[b]), ++b)
+        if (col_of[b] >= 0)
+          for (int i = 0; i < sizes[b]; ++i) cols[std::size_t(col_of[b] + i)] = s_cols_[g + std::size_t(i)];
+    } else {
+      jets(col_of, active);
+      for (int c = 0; c < active; ++c) nonzeros(c, cols[std::size_t(c)]);
     }
     // Residuals and A_net (rows: K E_conf samples, then K uniformity
     // samples; columns: x_0..x_{P-1}, y_0..y_{P-1}), as ElementEnergy.
@@ -210,9 +251,7 @@ class CompressedElementCost : public ceres::CostFunction {
     for (int c = 0; c < active; ++c) {
       auto col = M.col(c);
       bool first = true;
-      for (long q = 0; q < long(P2); ++q) {
-        const double sq = S(q, c);
-        if (sq == 0.0) continue;
+      for (const auto& [q, sq] : cols[std::size_t(c)]) {
         if (first) col.noalias() = sq * An.col(q), first = false;
         else col.noalias() += sq * An.col(q);
       }
@@ -258,6 +297,12 @@ class CompressedElementCost : public ceres::CostFunction {
   std::unique_ptr<ElementAutoDiffCost> inner_;
   const ElementEnergy* energy_ = nullptr;
   bool analytic_ = false;
+  bool s_constant_ = false;  ///< S does not depend on the variables (no sliding vertex)
+  /// S's nonzeros per column of every block (held ones included), computed at
+  /// the first Jacobian evaluation when s_constant_. Mutable: Evaluate is
+  /// const, and each residual block is evaluated by one thread at a time.
+  mutable bool s_cached_ = false;
+  mutable std::vector<std::vector<std::pair<int, double>>> s_cols_;
   int rows_ = 0, cols_ = 0;
 };
 
