@@ -140,8 +140,6 @@ struct Approximator {
   }
 };
 
-std::string bound_text(double b) { return double_to_string(b); }
-
 }  // namespace
 
 CubicChain approximate_by_cubics(const HomogeneousCurve& h, const Rational& tol, int max_depth) {
@@ -181,7 +179,7 @@ void approximate_rational_curves(Work& w) {
       Change c = w.change("approximate", "rational_approximation_rejected", k,
                           "rational curve of degree " + deg + ": no chain of cubic Hermite pieces of parameter length "
                           ">= 2^-" + std::to_string(w.opt.approximation_max_depth) +
-                          " has a proven distance bound within the tolerance " + bound_text(tol_d) +
+                          " has a proven distance bound within the tolerance " + double_to_string(tol_d) +
                           "; rejected (not in the output)");
       c.rejected = true;
       w.note(c);
@@ -203,8 +201,8 @@ void approximate_rational_curves(Work& w) {
     Change c = w.change("approximate", "rational_approximated", k,
                         "rational curve of degree " + deg + " replaced by " + std::to_string(chain.pieces.size()) +
                             " polynomial cubic piece(s) (Hermite: end points on the curve and end tangents parallel "
-                            "to its, exactly); proven |R(t) - P(t)| <= " + bound_text(bound) + " (tolerance " +
-                            bound_text(tol_d) + ") from the Bernstein coefficients of N - w P");
+                            "to its, exactly); proven |R(t) - P(t)| <= " + double_to_string(bound) + " (tolerance " +
+                            double_to_string(tol_d) + ") from the Bernstein coefficients of N - w P");
     c.displacement = bound;
     w.note(c);
     w.replace(k, std::move(by));

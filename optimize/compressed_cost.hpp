@@ -138,9 +138,11 @@ class CompressedElementCost : public ceres::CostFunction {
       jptr[b] = jp[b].data();
     }
     X.resize(P), Y.resize(P), x.resize(P), y.resize(P);
-    // S's nonzeros per variable column: (net coordinate, value).
-    thread_local std::vector<std::vector<std::pair<int, double>>> cols;
-    cols.resize(std::size_t(active));
+    // S's nonzeros per variable column, (net coordinate, value): the cached
+    // ones (s_cols_) or this evaluation's (scratch).
+    thread_local std::vector<std::vector<std::pair<int, double>>> scratch;
+    thread_local std::vector<const std::vector<std::pair<int, double>>*> cols;
+    cols.assign(std::size_t(active), nullptr);
     auto jets = [&](const std::vector<int>& first, int ncols) {
       // Columns [c0, c0 + 4) seeded in the blocks whose first column is first[b] (-1: held).
       S.setZero(long(P2), long(P2));  // max size (ncols <= 2P): no reallocation per element
@@ -178,10 +180,11 @@ class CompressedElementCost : public ceres::CostFunction {
       }
       for (std::size_t b = 0, g = 0; b < sizes.size(); g += std::size_t(sizes[b]), ++b)
         if (col_of[b] >= 0)
-          for (int i = 0; i < sizes[b]; ++i) cols[std::size_t(col_of[b] + i)] = s_cols_[g + std::size_t(i)];
+          for (int i = 0; i < sizes[b]; ++i) cols[std::size_t(col_of[b] + i)] = &s_cols_[g + std::size_t(i)];
     } else {
       jets(col_of, active);
-      for (int c = 0; c < active; ++c) nonzeros(c, cols[std::size_t(c)]);
+      scratch.resize(std::size_t(active));
+      for (int c = 0; c < active; ++c) nonzeros(c, scratch[std::size_t(c)]), cols[std::size_t(c)] = &scratch[std::size_t(c)];
     }
     // Residuals and A_net (rows: K E_conf samples, then K uniformity
     // samples; columns: x_0..x_{P-1}, y_0..y_{P-1}), as ElementEnergy.
@@ -251,7 +254,7 @@ class CompressedElementCost : public ceres::CostFunction {
     for (int c = 0; c < active; ++c) {
       auto col = M.col(c);
       bool first = true;
-      for (const auto& [q, sq] : cols[std::size_t(c)]) {
+      for (const auto& [q, sq] : *cols[std::size_t(c)]) {
         if (first) col.noalias() = sq * An.col(q), first = false;
         else col.noalias() += sq * An.col(q);
       }

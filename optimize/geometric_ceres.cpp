@@ -155,7 +155,7 @@ GeometricStats optimize_geometry_ceres(MeshModel& model, const GeometricOptions&
   }
   if (residual_blocks == 0 || model.blocks().empty()) {
     st.termination = "nothing to optimise (no free variable)";
-    st.objective_after = st.objective_before;
+    if (opt.objective_after) st.objective_after = opt.objective_before ? st.objective_before : energy_figures(model).objective;
     st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return st;
   }

@@ -62,7 +62,10 @@ void HalfEdgeMesh::edge_points(FH f, VH from, VH to, std::vector<Vec2<Rational>>
 }
 
 Rational HalfEdgeMesh::round_if(const Rational& q) const {
-  if (!doubles || is_double_value(q)) return q;
+  // core's short_dyadic first: the split's sub-nets keep many old control
+  // points, and nearest_double and the way back cost ~3,600 instructions per
+  // number (5 % of all at C100, callgrind) where the test costs a few.
+  if (!doubles || short_dyadic(q)) return q;
   const double d = nearest_double(q);
   return std::isfinite(d) ? rational_from_double(d) : q;
 }

@@ -39,7 +39,7 @@ std::string tri_edge(std::size_t t, int k) { return "triangle " + std::to_string
 
 }  // namespace
 
-Rational MeshModel::round_if(const Rational& v) const { return opt_.doubles && !is_double_value(v) ? nearest(v) : v; }
+Rational MeshModel::round_if(const Rational& v) const { return opt_.doubles && !short_dyadic(v) ? nearest(v) : v; }
 
 MeshModel::MeshModel(const Mesh<Rational>& mesh, const CurveSet& curves, const ModelOptions& opt)
     : mesh_(&mesh), curves_(&curves), opt_(opt) {

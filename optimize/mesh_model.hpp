@@ -40,13 +40,6 @@
 
 namespace bguard::opt {
 
-/// Whether q is exactly a double (zero or normal: a numerator of at most 53
-/// bits over 2^k, k <= 1022), so that its nearest double is q itself. The
-/// float meshes' rounding (round_if) tests this first: the split's sub-nets
-/// keep many of the old control points, and nearest_double and the way back
-/// to a rational cost ~3,600 instructions per number (5 % of all at C100,
-/// callgrind) where this test costs a few.
-inline bool is_double_value(const Rational& q) { return short_dyadic(q); }
 
 enum class VertexKind { fixed, free, on_curve, on_side };
 enum class EdgeKind { curve, linear, free };

@@ -465,23 +465,23 @@ TYPED_TEST(OptimizeTyped, CompressedElementCostKeepsCostGradientAndGaussNewtonMa
 }  // namespace bguard::test
 
 // The float meshes' rounding skips numbers that are exactly doubles
-// (optimize/mesh_model.hpp): exactly the zero and normal doubles pass; a
+// (core/rational.hpp short_dyadic): exactly the zero and normal doubles pass; a
 // number that is not one, or a subnormal (k > 1022, conservative), takes the
 // nearest-double path, which returns q itself for every double.
-TEST(IsDoubleValue, ExactlyTheZeroAndNormalDoubles) {
+TEST(ShortDyadic, ExactlyTheZeroAndNormalDoubles) {
   using bguard::Rational;
-  using bguard::opt::is_double_value;
+  using bguard::short_dyadic;
   const Rational two53 = Rational(mpz_class(1) << 53);
-  EXPECT_TRUE(is_double_value(Rational(0)));
-  EXPECT_TRUE(is_double_value(Rational(-3)));
-  EXPECT_TRUE(is_double_value(Rational(1, 2)));
-  EXPECT_TRUE(is_double_value(Rational(0.1)));  // the double nearest 0.1, exactly
-  EXPECT_TRUE(is_double_value(Rational(-0.1)));
-  EXPECT_TRUE(is_double_value(two53 - 1));
-  EXPECT_TRUE(is_double_value(Rational(mpz_class(1), mpz_class(1) << 1022)));  // the least normal double
-  EXPECT_FALSE(is_double_value(Rational(1, 3)));
-  EXPECT_FALSE(is_double_value(Rational(1, 10)));
-  EXPECT_FALSE(is_double_value(two53 + 1));
-  EXPECT_FALSE(is_double_value(Rational(mpz_class(1), mpz_class(1) << 1023)));  // subnormal: not taken
-  EXPECT_FALSE(is_double_value(Rational(0.1) + Rational(1, mpz_class(1) << 60)));  // 54+ bits
+  EXPECT_TRUE(short_dyadic(Rational(0)));
+  EXPECT_TRUE(short_dyadic(Rational(-3)));
+  EXPECT_TRUE(short_dyadic(Rational(1, 2)));
+  EXPECT_TRUE(short_dyadic(Rational(0.1)));  // the double nearest 0.1, exactly
+  EXPECT_TRUE(short_dyadic(Rational(-0.1)));
+  EXPECT_TRUE(short_dyadic(two53 - 1));
+  EXPECT_TRUE(short_dyadic(Rational(mpz_class(1), mpz_class(1) << 1022)));  // the least normal double
+  EXPECT_FALSE(short_dyadic(Rational(1, 3)));
+  EXPECT_FALSE(short_dyadic(Rational(1, 10)));
+  EXPECT_FALSE(short_dyadic(two53 + 1));
+  EXPECT_FALSE(short_dyadic(Rational(mpz_class(1), mpz_class(1) << 1023)));  // subnormal: not taken
+  EXPECT_FALSE(short_dyadic(Rational(0.1) + Rational(1, mpz_class(1) << 60)));  // 54+ bits
 }
