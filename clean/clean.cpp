@@ -6,6 +6,7 @@
 #include "clean/approximate_rational.hpp"
 #include "clean/curve_ops.hpp"
 #include "clean/degenerate_curves.hpp"
+#include "clean/double_coordinates.hpp"
 #include "clean/duplicates.hpp"
 #include "clean/fill_union.hpp"
 #include "clean/intersections.hpp"
@@ -94,6 +95,7 @@ CleanResult clean_curves(const CurveSet& set, const std::vector<InputLoop>& loop
   resolve_zero_angles(w);
   union_filled_loops(w);
   certify(w);
+  round_new_points_to_doubles(w);  // after certify: rounds only a set that passes, and only if it still passes
   r.set = w.current();
   r.set.format = set.format;
   r.log = w.log;

@@ -79,6 +79,12 @@ SvgCleanInput read_svg_for_clean(const std::string& path);
 /// occasional rational curves by polynomial curves"; clean/approximate_rational.hpp).
 enum class RationalMode { keep, approximate };
 
+/// How the clean-up writes the points it creates (clean/double_coordinates.hpp):
+/// as the nearest doubles when the rounded set still passes the exact BG
+/// Sec. 3.1 check (the default: what the float backend reads, and short
+/// numbers for the exact one), or as the exact rationals the steps compute.
+enum class CoordinateMode { nearest_double, exact };
+
 struct CleanOptions {
   /// Geometric changes (chords over irregular parameters and zero-angle
   /// corners, the snap of certified rounding at crossings) are at most this
@@ -91,6 +97,7 @@ struct CleanOptions {
   /// a curve whose pieces of parameter length 2^-cap still miss the
   /// tolerance is rejected (logged).
   int approximation_max_depth = 30;
+  CoordinateMode coordinates = CoordinateMode::nearest_double;
 };
 
 struct Work {

@@ -1,5 +1,5 @@
 // bguard clean CURVES.json|FILE.svg -o CLEAN.json [--log LOG.json] [--fill-rule nonzero|evenodd]
-//              [--tolerance REL] [--rational keep|approximate]
+//              [--tolerance REL] [--rational keep|approximate] [--coordinates double|exact]
 // The certified clean-up (clean/clean.hpp). Exit codes (core/errors.hpp): 0
 // written; 2 usage; 3 invalid input (unreadable curves, a warning of an SVG
 // read directly, nothing left after the clean-up); 5 I/O error; 6 internal
@@ -28,11 +28,14 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "usage: bguard clean CURVES.json|FILE.svg -o CLEAN.json [--log LOG.json]\n"
                "                    [--fill-rule nonzero|evenodd] [--tolerance REL] [--rational keep|approximate]\n"
+               "                    [--coordinates double|exact]\n"
                "  --fill-rule: the rule of the closed loops of a JSON file for the union (default nonzero;\n"
                "               an SVG file's own rules are used)\n"
                "  --tolerance REL: largest geometric change, relative to the input's size (default 2^-20)\n"
                "  --rational: keep rational curves (arcs; default) or approximate them by polynomial cubics\n"
                "              within the tolerance, with a proven bound (docs/formats.md)\n"
+               "  --coordinates: write the points the clean-up creates as the nearest doubles when the\n"
+               "                rounded set passes the exact input check (default), or as exact rationals\n"
                "exit codes: 0 written, 2 usage, 3 invalid input or nothing left, 5 I/O error, 6 internal error\n");
   return kExitUsage;
 }
@@ -66,6 +69,9 @@ int run_clean(int argc, char** argv) {
     } else if (a == "--rational") {
       if (!value() || (v != "keep" && v != "approximate")) return usage("--rational needs keep or approximate");
       opt.rational = v == "keep" ? clean::RationalMode::keep : clean::RationalMode::approximate;
+    } else if (a == "--coordinates") {
+      if (!value() || (v != "double" && v != "exact")) return usage("--coordinates needs double or exact");
+      opt.coordinates = v == "double" ? clean::CoordinateMode::nearest_double : clean::CoordinateMode::exact;
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (input.empty()) {

@@ -3,7 +3,7 @@
 // bguard gen --list
 // bguard gen --stats DIR
 // bguard gen clipart --source openclipart|DIR --out DIR [--jobs N] [--limit K] [--timeout S] [--memory BYTES]
-//                   [--time-budget S] [--arcs keep|approximate]
+//                   [--time-budget S] [--arcs keep|approximate] [--coordinates double|exact]
 // bguard gen clipart-like --out DIR [--count N] [--seed S] [--curves N] [--jobs J]
 // Exit codes (core/errors.hpp): 0 ok; 2 usage; 3 invalid manifest/instance
 // (--stats); 5 I/O error; 6 internal error (a generator's budget ran out).
@@ -32,6 +32,7 @@ int usage(const char* why) {
                "                  [--rational] [--size W] [--jobs J] [--quiet]\n"
                "       bguard gen clipart --source openclipart|DIR --out DIR [--jobs N] [--limit K]\n"
                "                  [--timeout S] [--memory BYTES] [--time-budget S] [--arcs keep|approximate]\n"
+               "                  [--coordinates double|exact]\n"
                "       bguard gen clipart-like --out DIR [--count N] [--seed S] [--curves N] [--jobs J]\n"
                "       bguard gen --list\n"
                "       bguard gen --stats DIR\n"
@@ -84,6 +85,9 @@ int run_gen_clipart(int argc, char** argv) {
     } else if (a == "--arcs") {
       if (!value() || (v != "keep" && v != "approximate")) return usage("--arcs needs keep or approximate");
       opt.arcs = v == "keep" ? clean::RationalMode::keep : clean::RationalMode::approximate;
+    } else if (a == "--coordinates") {
+      if (!value() || (v != "double" && v != "exact")) return usage("--coordinates needs double or exact");
+      opt.coordinates = v == "double" ? clean::CoordinateMode::nearest_double : clean::CoordinateMode::exact;
     } else if (a == "--quiet") {
       opt.progress = false;
     } else {

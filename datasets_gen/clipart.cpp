@@ -175,7 +175,8 @@ std::vector<std::string> list_svg_files(const std::string& dir) {
   return out;
 }
 
-ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path, clean::RationalMode arcs) {
+ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path, clean::RationalMode arcs,
+                                clean::CoordinateMode coordinates) {
   ClipartRow row;
   row.source = svg;
   const auto t0 = Clock::now();
@@ -192,6 +193,7 @@ ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_p
     row.curves_in = in.set.curves.size();
     clean::CleanOptions co;
     co.rational = arcs;
+    co.coordinates = coordinates;
     const clean::CleanResult r = clean::clean_curves(in.set, in.loops, in.rules, co);
     row.changes = r.counts;
     if (const auto it = r.counts.find("rational_approximated"); it != r.counts.end()) row.approximated_arcs = it->second;
@@ -322,7 +324,8 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
         ::setrlimit(RLIMIT_CORE, &core);
         int code = 0;
         try {
-          ClipartRow row = convert_clipart_file(files[i], (stage / (names[i] + ".json")).string(), opt.arcs);
+          ClipartRow row = convert_clipart_file(files[i], (stage / (names[i] + ".json")).string(), opt.arcs,
+                                                opt.coordinates);
           if (row.status == "ok") row.file = names[i] + ".json";
           write_file_atomically((rows_dir / (names[i] + ".json")).string(), row_json(row).dump() + "\n");
         } catch (const std::bad_alloc&) {
@@ -443,6 +446,7 @@ ClipartSummary convert_clipart(const ClipartOptions& opt) {
   m["limits"] = {{"timeout_s", opt.timeout_s}, {"memory_bytes", opt.memory_bytes}, {"jobs", jobs},
                  {"time_budget_s", opt.time_budget_s}, {"limit", opt.limit}};
   m["arcs"] = opt.arcs == clean::RationalMode::keep ? "keep" : "approximate";
+  m["coordinates"] = opt.coordinates == clean::CoordinateMode::nearest_double ? "double" : "exact";
   m["summary"] = {{"files", s.files},
                   {"ok", s.ok},
                   {"rejected", s.rejected},

@@ -41,6 +41,8 @@ struct ClipartOptions {
   /// clean-up's tolerance (clean/approximate_rational.hpp; the file goes to
   /// poly/ and its rows say how many curves were approximated).
   clean::RationalMode arcs = clean::RationalMode::keep;
+  /// The clean-up's --coordinates (clean/double_coordinates.hpp).
+  clean::CoordinateMode coordinates = clean::CoordinateMode::nearest_double;
 };
 
 /// One file's outcome (a manifest row).
@@ -84,7 +86,8 @@ std::vector<std::string> list_svg_files(const std::string& dir);
 /// import's own); `out_path` receives the cleaned curves when the file is
 /// accepted. Never throws for bad input: the row says why.
 ClipartRow convert_clipart_file(const std::string& svg, const std::string& out_path,
-                                clean::RationalMode arcs = clean::RationalMode::keep);
+                                clean::RationalMode arcs = clean::RationalMode::keep,
+                                clean::CoordinateMode coordinates = clean::CoordinateMode::nearest_double);
 
 /// Converts every file of opt.source_dir into opt.out_dir: instances in
 /// `poly/` (every curve polynomial: BG's Table 2 and mu table) and

@@ -302,11 +302,21 @@ TEST(ApproximateRational, CircleCleanedToPolynomialCertifiedAndMeshed) {
   ASSERT_TRUE(r.passes_after);
   EXPECT_TRUE(check_input_assumptions(r.set).ok()) << "the output passes the exact Sec. 3.1 check";
   EXPECT_EQ(count(r, "rational_approximated"), 4u);
-  EXPECT_EQ(r.log.size(), 4u) << "nothing else to clean: the chains cross nothing and make no zero-angle corner";
+  // Nothing else to clean: the chains cross nothing and make no zero-angle
+  // corner; step 6 writes each quarter's chain as doubles (one entry each).
+  EXPECT_EQ(count(r, "rounded_to_double"), 4u);
+  EXPECT_EQ(r.log.size(), 8u);
+  for (const auto& c : r.set.curves)
+    for (const auto& p : c.poles)
+      for (const Q& x : {p.x, p.y}) {
+        bool exact = false;
+        nearest_double(x, &exact);
+        EXPECT_TRUE(exact) << "step 6: every control point a double";
+      }
   // The tolerance: 2^-20 of the size 4 (the circle's box).
   const Q tol = pow2(-20) * 4;
   std::size_t pieces = 0;
-  for (std::size_t i = 0; i < r.log.size(); ++i) {
+  for (std::size_t i = 0; i < 4; ++i) {
     const Change& c = r.log[i];
     EXPECT_EQ(c.step, "approximate");
     EXPECT_EQ(c.curve, long(i));
@@ -371,7 +381,8 @@ TEST(ApproximateRational, CircleAndEllipseWithLinesCleanedAndMeshed) {
   const CleanResult r = clean_curves(s, find_input_loops(s), {FillRule::nonzero}, approximate());
   ASSERT_TRUE(r.passes_after);
   EXPECT_EQ(count(r, "rational_approximated"), 5u);
-  EXPECT_EQ(r.log.size(), 5u);
+  EXPECT_EQ(count(r, "rounded_to_double"), 5u) << "step 6: the five chains written as doubles, the lines as they are";
+  EXPECT_EQ(r.log.size(), 10u);
   std::size_t lines = 0, features = 0;
   for (const auto& c : r.set.curves) {
     EXPECT_TRUE(c.weights.empty());

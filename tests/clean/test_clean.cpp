@@ -365,3 +365,94 @@ TEST(CleanIntersections, LongLineAcrossASmallArcFoundInBothOrders) {
   EXPECT_EQ(find_crossings(arc, line, 1500 * std::ldexp(1.0, -40), 200000).size(), 1u);
   EXPECT_EQ(find_crossings(arc, line, 1500 * std::ldexp(1.0, -40), 1000).size(), 1u) << "in a few pair tests";
 }
+
+namespace {
+
+bool is_double(const Q& x) {
+  bool exact = false;
+  nearest_double(x, &exact);
+  return exact;
+}
+
+std::size_t non_double_coordinates(const CurveSet& s) {
+  std::size_t n = 0;
+  for (const auto& c : s.curves)
+    for (const auto& p : c.poles) n += !is_double(p.x) + !is_double(p.y);
+  return n;
+}
+
+}  // namespace
+
+TEST(CleanCoordinates, OutputWrittenAsDoublesByDefaultExactOnRequest) {
+  // The parabola and line of the certified-rounding test, and a third curve,
+  // unchanged by the other steps, that shares the line's end point (-1, 1/3).
+  const InputCurve par = curve({P(0, 0), P(1, 2), P(2, 0)}, {}, "parabola");
+  const InputCurve line = curve({S("-1", "1/3"), S("3", "1/3")}, {}, "line");
+  const InputCurve stem = curve({S("-1", "1/3"), S("-1", "2")}, {}, "stem");
+  const CurveSet in = make({par, line, stem}, DomainMode::bbox);
+
+  CleanOptions exact;
+  exact.coordinates = CoordinateMode::exact;
+  const CleanResult re = clean_curves(in, find_input_loops(in), {FillRule::nonzero}, exact);
+  ASSERT_TRUE(re.passes_after);
+  EXPECT_EQ(count(re, "rounded_to_double"), 0u);
+  EXPECT_GT(non_double_coordinates(re.set), 4u) << "1/3 and the split points at t ~ (1 +- sqrt(2/3))/2";
+
+  const CleanResult r = run(in);
+  EXPECT_EQ(count(r, "split_rounded"), 1u);
+  EXPECT_EQ(count(r, "kept_exact"), 0u);
+  // One entry per input curve that moved: the parabola's and the line's
+  // pieces, and the stem (its 1/3).
+  EXPECT_EQ(count(r, "rounded_to_double"), 3u);
+  ASSERT_EQ(r.set.curves.size(), re.set.curves.size());
+  EXPECT_EQ(non_double_coordinates(r.set), 0u);
+  // The shared end point is rounded the same way in both curves.
+  const Vec2<Q> shared{Q(-1), rational_from_double(nearest_double(Q(1, 3)))};
+  std::size_t at_stem = 0;
+  for (const auto& c : r.set.curves)
+    for (const auto& p : {c.poles.front(), c.poles.back()}) at_stem += p == shared;
+  EXPECT_EQ(at_stem, 2u);
+  // Every move is at most half an ulp per coordinate, and logged.
+  for (const Change& c : r.log)
+    if (c.kind == "rounded_to_double") {
+      ASSERT_TRUE(c.displacement.has_value());
+      EXPECT_GT(*c.displacement, 0.0);
+      EXPECT_LT(*c.displacement, 1e-15);
+    }
+  // The same pieces, each control point within that bound of the exact one.
+  for (std::size_t i = 0; i < r.set.curves.size(); ++i) {
+    ASSERT_EQ(r.set.curves[i].poles.size(), re.set.curves[i].poles.size());
+    for (std::size_t j = 0; j < r.set.curves[i].poles.size(); ++j) {
+      EXPECT_LE(std::abs(to_double(Q(r.set.curves[i].poles[j].x - re.set.curves[i].poles[j].x))), 1e-15);
+      EXPECT_LE(std::abs(to_double(Q(r.set.curves[i].poles[j].y - re.set.curves[i].poles[j].y))), 1e-15);
+    }
+  }
+}
+
+TEST(CleanCoordinates, PieceWhoseRoundingWouldTouchAnotherCurveWrittenFiner) {
+  // r = the double nearest 1/3 (below it). A vertical line x = r, and an
+  // irregular cubic (repeated first pole) from (1/3, 0) to (2, 0) that step 1
+  // straightens into the line (1/3, 0)-(2, 0). Exact, it clears x = r by
+  // 1/3 - r (about 2^-56); rounded to doubles, its end point (r, 0) would lie
+  // on the vertical line's interior (a T-junction, a Sec. 3.1 (c) violation),
+  // so the piece is written on the finer grid (2^-64 of the input's size
+  // rounded up to a power of two: the size is 2 < 2^2, so 2^-62), where it
+  // still clears the line.
+  const Q r = rational_from_double(nearest_double(Q(1, 3)));
+  ASSERT_LT(r, Q(1, 3));
+  const InputCurve wall = curve({{r, Q(-1)}, {r, Q(1)}}, {}, "wall");
+  const InputCurve cusp = curve({S("1/3", "0"), S("1/3", "0"), P(2, 0), P(2, 0)}, {}, "irregular");
+  const CurveSet in = make({wall, cusp}, DomainMode::bbox);
+  const CleanResult out = run(in);
+  EXPECT_EQ(count(out, "irregular_straightened"), 1u);
+  EXPECT_EQ(count(out, "rounded_to_fine_grid"), 1u);
+  EXPECT_EQ(count(out, "kept_exact"), 0u);
+  EXPECT_EQ(count(out, "rounded_to_double"), 0u);
+  ASSERT_EQ(out.set.curves.size(), 2u);
+  const Q x = out.set.curves[1].poles.front().x;
+  const Q grid(1, mpz_class(1) << 62);
+  EXPECT_GT(x, r);
+  EXPECT_LE(abs(Q(x - Q(1, 3))), Q(grid / 2));
+  EXPECT_EQ(Q(x / grid).get_den(), 1) << "a multiple of the grid";
+  EXPECT_FALSE(is_double(x));
+}
