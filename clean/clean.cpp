@@ -95,7 +95,7 @@ CleanResult clean_curves(const CurveSet& set, const std::vector<InputLoop>& loop
   resolve_zero_angles(w);
   union_filled_loops(w);
   certify(w);
-  round_new_points_to_doubles(w);  // after certify: rounds only a set that passes, and only if it still passes
+  round_coordinates_to_doubles(w);  // after certify: rounds only a set that passes, and only if it still passes
   r.set = w.current();
   r.set.format = set.format;
   r.log = w.log;

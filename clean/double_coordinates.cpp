@@ -11,13 +11,6 @@ namespace bguard::clean {
 
 namespace {
 
-struct PointLess {
-  bool operator()(const Vec2<Rational>& a, const Vec2<Rational>& b) const {
-    if (a.x != b.x) return a.x < b.x;
-    return a.y < b.y;
-  }
-};
-
 /// How a point is written: the nearest double, the nearest point of a fine
 /// dyadic grid (when doubles fail the check: short numbers for the exact
 /// backend still), or exact.
@@ -29,6 +22,7 @@ struct Rounder {
   Rational round(const Rational& x, Tier t) const {
     if (t == as_exact) return x;
     if (t == as_double) {
+      if (exact_double(x)) return x;  // most input coordinates (core's short-dyadic test, no conversion)
       const double d = nearest_double(x);
       return std::isfinite(d) ? rational_from_double(d) : x;
     }
@@ -49,7 +43,7 @@ struct Rounded {
 /// Piece p with its control points rounded at tier t, its end points at the
 /// tier `ends` gives them (a shared end point is written the same way in every
 /// piece); nullopt when nothing moves.
-std::optional<Rounded> round_piece(const Piece& p, Tier t, const std::map<Vec2<Rational>, Tier, PointLess>& ends,
+std::optional<Rounded> round_piece(const Piece& p, Tier t, const std::map<Vec2<Rational>, Tier>& ends,
                                    const Rounder& rd) {
   const HomogeneousCurve h = restricted(p.curve);
   InputCurve c = make_curve(h, p.curve.id, p.curve.role);
@@ -75,9 +69,10 @@ std::optional<Rounded> round_piece(const Piece& p, Tier t, const std::map<Vec2<R
 
 }  // namespace
 
-void round_new_points_to_doubles(Work& w) {
+void round_coordinates_to_doubles(Work& w) {
   if (w.opt.coordinates != CoordinateMode::nearest_double) return;
-  const std::vector<std::size_t> live = w.live();
+  std::vector<std::size_t> live;
+  const CurveSet base = w.current(&live);  // live does not change until the commit below
   Rounder rd;
   {
     int e = 0;
@@ -85,7 +80,7 @@ void round_new_points_to_doubles(Work& w) {
     rd.grid = e - 64 >= 0 ? Rational(mpz_class(1) << (e - 64)) : Rational(1, mpz_class(1) << (64 - e));
   }
   std::map<std::size_t, Tier> tier;                  // pieces a violation named, and how they are written now
-  std::map<Vec2<Rational>, Tier, PointLess> ends;    // their end points, at their tier in every piece
+  std::map<Vec2<Rational>, Tier> ends;    // their end points, at their tier in every piece
   std::map<std::size_t, Rounded> rounded;
   std::map<std::size_t, std::string> why;
   constexpr int max_rounds = 8;
@@ -105,14 +100,13 @@ void round_new_points_to_doubles(Work& w) {
     // same point, so the pieces around it still meet there. If one of them is
     // blamed below, its end points move up a tier, and then this piece no
     // longer collapses in the next round, so it is back.
-    CurveSet cand = w.current();
-    cand.curves.clear();
+    CurveSet cand{base.source, base.format, base.domain, {}};
     std::vector<std::size_t> which;  // cand curve -> piece
-    for (std::size_t k : live) {
-      auto it = rounded.find(k);
+    for (std::size_t i = 0; i < live.size(); ++i) {
+      auto it = rounded.find(live[i]);
       if (it != rounded.end() && it->second.collapsed) continue;
-      cand.curves.push_back(it != rounded.end() ? it->second.curve : w.pieces[k].curve);
-      which.push_back(k);
+      cand.curves.push_back(it != rounded.end() ? it->second.curve : base.curves[i]);
+      which.push_back(live[i]);
     }
     const InputCheckResult chk = w.check(cand);
     if (chk.ok()) {

@@ -27,6 +27,6 @@
 
 namespace bguard::clean {
 
-void round_new_points_to_doubles(Work& w);
+void round_coordinates_to_doubles(Work& w);
 
 }  // namespace bguard::clean

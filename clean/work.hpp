@@ -79,10 +79,11 @@ SvgCleanInput read_svg_for_clean(const std::string& path);
 /// occasional rational curves by polynomial curves"; clean/approximate_rational.hpp).
 enum class RationalMode { keep, approximate };
 
-/// How the clean-up writes the points it creates (clean/double_coordinates.hpp):
-/// as the nearest doubles when the rounded set still passes the exact BG
-/// Sec. 3.1 check (the default: what the float backend reads, and short
-/// numbers for the exact one), or as the exact rationals the steps compute.
+/// How the clean-up writes its output's control points (step 6,
+/// clean/double_coordinates.hpp): as the nearest doubles when the rounded set
+/// still passes the exact BG Sec. 3.1 check (the default: what the float
+/// backend reads, and short numbers for the exact one), or as the exact
+/// rationals of the input and of the steps.
 enum class CoordinateMode { nearest_double, exact };
 
 struct CleanOptions {

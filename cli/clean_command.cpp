@@ -34,7 +34,7 @@ int usage(const char* why) {
                "  --tolerance REL: largest geometric change, relative to the input's size (default 2^-20)\n"
                "  --rational: keep rational curves (arcs; default) or approximate them by polynomial cubics\n"
                "              within the tolerance, with a proven bound (docs/formats.md)\n"
-               "  --coordinates: write the points the clean-up creates as the nearest doubles when the\n"
+               "  --coordinates: write the output's control points as the nearest doubles when the\n"
                "                rounded set passes the exact input check (default), or as exact rationals\n"
                "exit codes: 0 written, 2 usage, 3 invalid input or nothing left, 5 I/O error, 6 internal error\n");
   return kExitUsage;

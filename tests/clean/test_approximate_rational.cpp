@@ -308,11 +308,7 @@ TEST(ApproximateRational, CircleCleanedToPolynomialCertifiedAndMeshed) {
   EXPECT_EQ(r.log.size(), 8u);
   for (const auto& c : r.set.curves)
     for (const auto& p : c.poles)
-      for (const Q& x : {p.x, p.y}) {
-        bool exact = false;
-        nearest_double(x, &exact);
-        EXPECT_TRUE(exact) << "step 6: every control point a double";
-      }
+      for (const Q& x : {p.x, p.y}) EXPECT_TRUE(exact_double(x)) << "step 6: every control point a double";
   // The tolerance: 2^-20 of the size 4 (the circle's box).
   const Q tol = pow2(-20) * 4;
   std::size_t pieces = 0;

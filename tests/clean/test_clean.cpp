@@ -368,11 +368,7 @@ TEST(CleanIntersections, LongLineAcrossASmallArcFoundInBothOrders) {
 
 namespace {
 
-bool is_double(const Q& x) {
-  bool exact = false;
-  nearest_double(x, &exact);
-  return exact;
-}
+bool is_double(const Q& x) { return exact_double(x); }
 
 std::size_t non_double_coordinates(const CurveSet& s) {
   std::size_t n = 0;
